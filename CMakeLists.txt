@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(RiserLab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(RISER_WERROR "Treat warnings as errors" ON)
+option(RISER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RISER_BUILD_TESTS "Build the test suite" ON)
+option(RISER_BUILD_BENCH "Build the benchmarks" ON)
+
+# Warnings and sanitizers are target options (riser_options), not global flags.
+add_library(riser_options INTERFACE)
+target_compile_options(riser_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion $<$<BOOL:${RISER_WERROR}>:-Werror>)
+if(RISER_SANITIZE)
+  target_compile_options(riser_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(riser_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/engine/version.hpp @ONLY)
+
+add_subdirectory(engine)
+add_subdirectory(app)
+
+if(RISER_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(RISER_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,145 @@
+// riser: the headless command line of RiserLab.
+//   riser run SCENE.toml [--set key=value]... [--until SECONDS] [--out DIR]
+//   riser check SCENE.toml [--set key=value]...
+// Exit codes: 0 success, 1 the run failed (a step could not finish, output could not be
+// written), 2 bad input (scene file, --set value, command line), 130 interrupted.
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "app/progress.hpp"
+#include "engine/atomic_file.hpp"
+#include "engine/event_driver.hpp"
+#include "engine/placement.hpp"
+#include "engine/run_recorder.hpp"
+#include "engine/scene_loader.hpp"
+#include "engine/simulation.hpp"
+#include "engine/version.hpp"
+
+namespace {
+
+constexpr int kExitRunFailed = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitInterrupted = 130;
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_interrupt(int) { g_interrupted = true; }
+
+struct RunOptions {
+  std::string scene;
+  std::vector<std::string> overrides;
+  double until_s = -1.0;
+  std::string out;
+  bool quiet = false;
+};
+
+std::filesystem::path default_out_dir(const riser::Scene& s, const std::string& scene_file) {
+  if (!s.output.dir.empty()) return s.output.dir;
+  return std::filesystem::path("out") / std::filesystem::path(scene_file).stem();
+}
+
+int run(const RunOptions& o) {
+  riser::Scene scene = riser::load_scene(o.scene, o.overrides);
+  if (o.until_s > 0.0) scene.end_time_s = o.until_s;
+  const std::filesystem::path out =
+      o.out.empty() ? default_out_dir(scene, o.scene) : std::filesystem::path(o.out);
+
+  riser::Simulation sim(scene);
+  riser::RunRecorder recorder(out, sim);
+  if (!o.quiet)
+    fmt::print(stderr, "riser: {} ({} particles, dt = {:g} s, to t = {:g} s; stages: {})\n",
+               scene.title, sim.particles().size(), scene.dt_s, scene.end_time_s,
+               fmt::join(sim.profile().names(), ", "));
+
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  riser::app::Progress progress(sim.time(), scene.end_time_s, !o.quiet);
+  const auto wall_start = std::chrono::steady_clock::now();
+  const auto target = static_cast<std::uint64_t>(std::llround(scene.end_time_s / scene.dt_s));
+  int status = 0;
+  try {
+    while (sim.steps() < target) {
+      if (g_interrupted) {
+        status = kExitInterrupted;
+        break;
+      }
+      sim.step();
+      recorder.after_step(sim);
+      progress.update(sim.time(), sim.particles().size());
+    }
+  } catch (const riser::StepFailure& e) {
+    fmt::print(stderr, "\nriser: error: the run stopped: {}\n", e.what());
+    status = kExitRunFailed;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  recorder.finish(sim, wall);
+  if (status == 0) progress.finish(sim.time(), sim.particles().size());
+  if (status == kExitInterrupted)
+    fmt::print(stderr, "\nriser: interrupted at t = {:g} s; outputs so far are in {}\n", sim.time(),
+               out.string());
+  if (!o.quiet && status == 0)
+    fmt::print(stderr, "riser: done in {:.2f} s wall; outputs in {}\n", wall, out.string());
+  return status;
+}
+
+int check(const RunOptions& o) {
+  const riser::Scene s = riser::load_scene(o.scene, o.overrides);
+  fmt::print("{}: OK: \"{}\", domain {:g} x {:g} m, dt = {:g} s, end = {:g} s\n", o.scene, s.title,
+             s.domain.width, s.domain.height, s.dt_s, s.end_time_s);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"riser: headless runs of the RiserLab gas-solid riser simulator"};
+  app.set_version_flag("--version", std::string("riser ") + riser::kVersion);
+  app.require_subcommand(1);
+
+  RunOptions opts;
+  auto add_scene_options = [&](CLI::App* cmd) {
+    cmd->add_option("scene", opts.scene, "Scene file (TOML), e.g. presets/granular-gas.toml")
+        ->required()
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--set", opts.overrides,
+                    "Override a scene key, dotted TOML path: --set collision.e=0.9 (repeatable)")
+        ->take_all()
+        ->allow_extra_args(false);
+  };
+  CLI::App* run_cmd = app.add_subcommand("run", "Run a scene and write its outputs");
+  add_scene_options(run_cmd);
+  run_cmd->add_option("--until", opts.until_s, "Simulated end time in seconds (overrides time.end)")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_option("--out", opts.out, "Output directory (default: output.dir, or out/<scene name>)");
+  run_cmd->add_flag("-q,--quiet", opts.quiet, "No progress output");
+
+  CLI::App* check_cmd = app.add_subcommand("check", "Validate a scene file without running it");
+  add_scene_options(check_cmd);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+
+  try {
+    if (*run_cmd) return run(opts);
+    if (*check_cmd) return check(opts);
+  } catch (const riser::SceneError& e) {
+    for (const auto& p : e.problems()) fmt::print(stderr, "riser: error: {}\n", p);
+    return kExitBadInput;
+  } catch (const riser::PlacementError& e) {
+    fmt::print(stderr, "riser: error: {}: {}\n", opts.scene, e.what());
+    return kExitBadInput;
+  } catch (const riser::OutputError& e) {
+    fmt::print(stderr, "riser: error: {}\n", e.what());
+    return kExitRunFailed;
+  }
+  return 0;
+}

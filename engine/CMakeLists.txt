@@ -1,0 +1,19 @@
+# The engine: plain C++ (no Qt, no VTK). Scene files through toml++, outputs through fmt and
+# nlohmann-json.
+add_library(riser_engine STATIC
+  atomic_file.cpp
+  cell_grid.cpp
+  collision_model.cpp
+  diagnostics.cpp
+  domain.cpp
+  event_driver.cpp
+  event_heap.cpp
+  placement.cpp
+  run_recorder.cpp
+  scene_loader.cpp
+  simulation.cpp
+)
+target_include_directories(riser_engine PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(riser_engine
+  PUBLIC fmt::fmt
+  PRIVATE riser_options tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)

@@ -1,0 +1,119 @@
+#pragma once
+// Event-driven free flight with sequential hard-sphere collisions (MODEL.md 2 and 3,
+// stage 3). Between events every particle moves in a straight line; each particle keeps its
+// own clock (its position is stored at t_local), so an event touches only its partners.
+//
+// Each particle holds its earliest predicted interaction (a partner particle or a wall)
+// and, separately, its next cell crossing; a heap over particles orders the earlier of the
+// two. Predictions are invalidated lazily: an event remembers its partner's collision
+// counter and is recomputed when popped if the partner has collided since (DynamO).
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/cell_grid.hpp"
+#include "engine/collapse_remedy.hpp"
+#include "engine/collision_model.hpp"
+#include "engine/domain.hpp"
+#include "engine/event_heap.hpp"
+#include "engine/particles.hpp"
+
+namespace riser {
+
+// Thrown when a step cannot finish: the event cap was reached or time stopped advancing.
+class StepFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct EventDriverSettings {
+  Domain domain;
+  CollisionParams particle;  // particle-particle
+  CollisionParams wall;      // particle-wall
+  CollapseRemedy remedy;
+  double cell_size_m = 0.0;  // neighbour-cell side; must be >= the largest diameter
+  bool spin = true;          // false: no friction anywhere, spins never change
+  std::uint64_t max_events_per_step = 0;  // hard cap on events inside one advance_to
+};
+
+struct EventCounters {
+  std::uint64_t collisions_pp = 0;
+  std::uint64_t collisions_pw = 0;
+  std::uint64_t collapse_remedies = 0;  // collisions made elastic by the remedy
+  std::uint64_t cell_crossings = 0;
+  std::uint64_t stale_events = 0;  // predictions dropped because a partner had collided
+  std::uint64_t rebuilds = 0;      // full re-predictions after velocities changed
+};
+
+class EventDriver {
+ public:
+  EventDriver(ParticleArrays& particles, EventDriverSettings settings);
+
+  // Particle velocities or the particle set changed outside the driver (forces, feed,
+  // removal): every prediction is void and is rebuilt on the next advance.
+  void invalidate() { needs_rebuild_ = true; }
+
+  // Processes every event up to t_end (s) in time order, then brings every particle to
+  // t_end. Throws StepFailure instead of hanging.
+  void advance_to(double t_end);
+
+  double now() const { return now_; }
+  const EventCounters& counters() const { return counters_; }
+  const EventDriverSettings& settings() const { return settings_; }
+  const CellGrid& grid() const { return grid_; }
+
+  // Live parameter changes, applied between steps; predictions stay valid since collision
+  // times do not depend on these.
+  void set_particle_params(const CollisionParams& p) { settings_.particle = p; }
+  void set_wall_params(const CollisionParams& p) { settings_.wall = p; }
+  void set_remedy(const CollapseRemedy& r) { settings_.remedy = r; }
+  void set_spin(bool on) { settings_.spin = on; }
+
+ private:
+  static constexpr int kWallLeft = -1, kWallRight = -2, kWallBottom = -3, kWallTop = -4;
+  static constexpr int kNoPartner = -5;
+
+  void rebuild();
+  void predict(int i);                 // full prediction for i at now_
+  void predict_pairs_in_cell(int i, int cell, double xi, double yi);
+  void predict_wall(int i, double xi, double yi);
+  void predict_crossing(int i);
+  void consider(int i, int partner, double time);
+  void schedule(int i) { heap_.update(i, next_time(i)); }
+  double next_time(int i) const {
+    return cross_time_[i] < event_time_[i] ? cross_time_[i] : event_time_[i];
+  }
+  void bring_to(int i, double t) {
+    const double dt = t - t_local_[i];
+    p_.x[i] += p_.vx[i] * dt;
+    p_.y[i] += p_.vy[i] * dt;
+    t_local_[i] = t;
+  }
+  void handle_crossing(int i);
+  void handle_interaction(int i);
+  void collide_pair(int a, int b);
+  void collide_with_wall(int a, int wall);
+  void synchronize(double t);
+  [[noreturn]] void fail(const std::string& why, int particle) const;
+
+  ParticleArrays& p_;
+  EventDriverSettings settings_;
+  CellGrid grid_;
+  EventHeap heap_;
+  EventCounters counters_;
+  double now_ = 0.0;
+  bool needs_rebuild_ = true;
+
+  // Per-particle event state, indexed like ParticleArrays.
+  std::vector<double> t_local_;        // time at which x, y hold
+  std::vector<std::uint32_t> count_;   // collisions so far (validity token)
+  std::vector<double> last_collision_; // time of the previous collision (TC model)
+  std::vector<double> event_time_;     // earliest predicted interaction
+  std::vector<int> event_partner_;
+  std::vector<std::uint32_t> event_partner_count_;
+  std::vector<double> cross_time_;     // next cell crossing
+  std::vector<std::int8_t> cross_dir_; // 0:+x 1:-x 2:+y 3:-y
+};
+
+}  // namespace riser

@@ -1,0 +1,39 @@
+#pragma once
+// Deterministic random numbers: the same seed gives the same numbers with any standard
+// library (std:: distributions are implementation-defined, so they are not used).
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <random>
+
+namespace riser {
+
+class Random {
+ public:
+  explicit Random(std::uint64_t seed) : engine_(seed) {}
+  // Uniform in [0, 1) with 53 random bits.
+  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  // Standard normal by Box-Muller.
+  double normal() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    double u = 0.0;
+    while (u <= 0.0) u = uniform();
+    const double r = std::sqrt(-2.0 * std::log(u));
+    const double phi = 2.0 * std::numbers::pi * uniform();
+    spare_ = r * std::sin(phi);
+    has_spare_ = true;
+    return r * std::cos(phi);
+  }
+  std::uint64_t next_u64() { return engine_(); }
+
+ private:
+  std::mt19937_64 engine_;
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
+
+}  // namespace riser

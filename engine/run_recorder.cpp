@@ -1,0 +1,113 @@
+#include "engine/run_recorder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "engine/atomic_file.hpp"
+#include "engine/diagnostics.hpp"
+#include "engine/version.hpp"
+
+namespace riser {
+namespace {
+
+std::uint64_t steps_per(double interval_s, double dt_s) {
+  if (interval_s <= 0.0) return 0;
+  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval_s / dt_s)));
+}
+
+}  // namespace
+
+std::string particles_csv(const ParticleArrays& p) {
+  // Sorted by id so that the file does not depend on slot order.
+  std::vector<std::size_t> order(p.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return p.id[a] < p.id[b]; });
+  std::string out = "id,x,y,vx,vy,omega\n";
+  for (std::size_t i : order)
+    out += fmt::format("{},{},{},{},{},{}\n", p.id[i], p.x[i], p.y[i], p.vx[i], p.vy[i], p.omega[i]);
+  return out;
+}
+
+RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir_(std::move(dir)) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  if (ec) throw OutputError(fmt::format("cannot create output directory {}: {}", dir_.string(), ec.message()));
+  const Scene& s = sim.scene();
+  row_every_steps_ = steps_per(s.output.interval_s, s.dt_s);
+  snapshot_every_steps_ = steps_per(s.output.particles_interval_s, s.dt_s);
+  timeseries_ =
+      "time_s,particles,kinetic_translational_j,kinetic_rotational_j,"
+      "granular_temperature_m2_s2,momentum_x_kg_m_s,momentum_y_kg_m_s,collisions_pp,"
+      "collisions_pw,collapse_remedies,particles_removed\n";
+  record_row(sim);
+  if (snapshot_every_steps_ > 0) write_snapshot(sim);
+}
+
+void RunRecorder::after_step(const Simulation& sim) {
+  const std::uint64_t step = sim.steps();
+  if (row_every_steps_ > 0 && step % row_every_steps_ == 0) record_row(sim);
+  if (snapshot_every_steps_ > 0 && step % snapshot_every_steps_ == 0) write_snapshot(sim);
+}
+
+void RunRecorder::record_row(const Simulation& sim) {
+  if (sim.steps() == last_row_step_) return;
+  last_row_step_ = sim.steps();
+  const EnergyMomentum em = measure_energy_momentum(sim.particles());
+  const EventCounters& c = sim.event_counters();
+  timeseries_ += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", sim.time(), sim.particles().size(),
+                             em.translational_j, em.rotational_j, em.temperature_m2_s2,
+                             em.momentum.x, em.momentum.y, c.collisions_pp, c.collisions_pw,
+                             c.collapse_remedies, sim.particles_removed());
+}
+
+void RunRecorder::write_timeseries() const {
+  write_file_atomically(dir_ / "timeseries.csv", timeseries_);
+}
+
+void RunRecorder::write_snapshot(const Simulation& sim) {
+  write_file_atomically(dir_ / fmt::format("particles_{:05d}.csv", snapshots_++),
+                        particles_csv(sim.particles()));
+}
+
+void RunRecorder::finish(const Simulation& sim, double wall_time_s) {
+  record_row(sim);
+  write_timeseries();
+  write_file_atomically(dir_ / "particles.csv", particles_csv(sim.particles()));
+
+  const EnergyMomentum em = measure_energy_momentum(sim.particles());
+  const EventCounters& c = sim.event_counters();
+  const Scene& s = sim.scene();
+  nlohmann::ordered_json j;
+  j["riserlab_version"] = kVersion;
+  j["title"] = s.title;
+  j["scene"] = s.source.string();
+  j["seed"] = s.seed;
+  j["sim_time_s"] = sim.time();
+  j["dt_s"] = s.dt_s;
+  j["steps"] = sim.steps();
+  j["particles"] = sim.particles().size();
+  j["particles_removed"] = sim.particles_removed();
+  j["collisions_pp"] = c.collisions_pp;
+  j["collisions_pw"] = c.collisions_pw;
+  j["collapse_remedies"] = c.collapse_remedies;
+  j["cell_crossings"] = c.cell_crossings;
+  j["stale_events"] = c.stale_events;
+  j["wall_time_s"] = wall_time_s;
+  nlohmann::ordered_json prof = nlohmann::ordered_json::object();
+  const StageProfile& p = sim.profile();
+  for (std::size_t i = 0; i < p.names().size(); ++i) prof[p.names()[i]] = p.seconds()[i];
+  j["stage_profile"] = prof;
+  j["kinetic_energy_j"] = {{"translational", em.translational_j},
+                           {"rotational", em.rotational_j},
+                           {"total", em.total_j()}};
+  j["momentum"] = {em.momentum.x, em.momentum.y};
+  j["granular_temperature_m2_s2"] = em.temperature_m2_s2;
+  j["neighbour_cell_m"] = {sim.driver().grid().cell_width(), sim.driver().grid().cell_height()};
+  write_file_atomically(dir_ / "summary.json", j.dump(2) + "\n");
+}
+
+}  // namespace riser

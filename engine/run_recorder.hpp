@@ -1,0 +1,40 @@
+#pragma once
+// The outputs of `riser run` in one directory: timeseries.csv at the scene's interval,
+// particle snapshots when asked, particles.csv and summary.json at the end. Every file is
+// written atomically; statistics are computed only at the instants that are recorded.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/simulation.hpp"
+
+namespace riser {
+
+class RunRecorder {
+ public:
+  RunRecorder(std::filesystem::path dir, const Simulation& sim);
+
+  // Call after every step; records a row or a snapshot when one is due.
+  void after_step(const Simulation& sim);
+  // Writes the final row, particles.csv and summary.json. wall_time_s is the run's duration.
+  void finish(const Simulation& sim, double wall_time_s);
+
+  const std::filesystem::path& dir() const { return dir_; }
+
+ private:
+  void record_row(const Simulation& sim);
+  void write_timeseries() const;
+  void write_snapshot(const Simulation& sim);
+
+  std::filesystem::path dir_;
+  std::uint64_t row_every_steps_ = 0;       // 0: first and last only
+  std::uint64_t snapshot_every_steps_ = 0;  // 0: none
+  std::uint64_t last_row_step_ = ~0ULL;
+  int snapshots_ = 0;
+  std::string timeseries_;
+};
+
+// particles.csv text: id, x, y, vx, vy, omega (round-trip precision).
+std::string particles_csv(const ParticleArrays& p);
+
+}  // namespace riser

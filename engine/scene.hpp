@@ -1,0 +1,68 @@
+#pragma once
+// A scene: everything a run needs, as plain data with documented defaults. Scene files
+// (TOML, scene_loader.hpp) fill it; tests and benchmarks may build one directly.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/collapse_remedy.hpp"
+#include "engine/collision_model.hpp"
+#include "engine/domain.hpp"
+#include "engine/vec2.hpp"
+
+namespace riser {
+
+struct InitialParticle {
+  double x = 0.0, y = 0.0, vx = 0.0, vy = 0.0, omega = 0.0;  // SI
+};
+
+// Random placement: non-overlapping centres, uniform in a region, Gaussian velocities with
+// the given granular temperature theta = <|v - <v>|^2>/2 (m^2/s^2) and zero mean.
+struct RandomPlacement {
+  double area_fraction = 0.0;  // of the region; or give count instead
+  std::uint64_t count = 0;
+  double temperature_m2_s2 = 0.0;
+  Vec2 mean_velocity;
+  // Region [x0, y0, x1, y1] in m; empty means the whole domain.
+  std::optional<std::array<double, 4>> region;
+};
+
+struct ParticleSpec {
+  double diameter_m = 5.0e-4;
+  double density_kg_m3 = 2620.0;
+  std::optional<RandomPlacement> random;
+  std::vector<InitialParticle> list;  // explicit list (inline or from CSV)
+};
+
+struct OutputSpec {
+  double interval_s = 0.0;            // timeseries.csv rows; 0 = first and last only
+  double particles_interval_s = 0.0;  // particles_NNNNN.csv snapshots; 0 = none
+  std::filesystem::path dir;          // empty: out/<scene stem>
+};
+
+struct EngineSpec {
+  double cell_size_m = 0.0;               // 0 = automatic
+  std::uint64_t max_events_per_step = 0;  // 0 = automatic
+};
+
+struct Scene {
+  std::string title;
+  std::string description;
+  std::filesystem::path source;  // the file it came from, if any
+  std::uint64_t seed = 1;
+  Domain domain;
+  ParticleSpec particles;
+  CollisionParams particle_collision{1.0, 0.0, 0.0};
+  CollisionParams wall_collision{1.0, 0.0, 0.0};
+  CollapseRemedy remedy;
+  Vec2 gravity_m_s2{0.0, 0.0};
+  double dt_s = 1.0e-4;
+  double end_time_s = 1.0;
+  OutputSpec output;
+  EngineSpec engine;
+};
+
+}  // namespace riser

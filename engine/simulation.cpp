@@ -1,0 +1,133 @@
+#include "engine/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "engine/placement.hpp"
+
+namespace riser {
+
+double automatic_cell_size(double diameter_m, double area_fraction) {
+  // Occupancy per cell is (4/pi) nu (L/d)^2; aim for about one particle per cell: fewer
+  // cell crossings per collision in dilute gases, few pair tests per prediction in dense.
+  const double nu = std::max(area_fraction, 1e-6);
+  const double side = diameter_m * std::sqrt(std::numbers::pi / (4.0 * nu));
+  return std::clamp(side, diameter_m, 4.0 * diameter_m) * (1.0 + 1e-12);
+}
+
+namespace {
+
+double largest_diameter(const ParticleArrays& p, double fallback) {
+  double r = 0.0;
+  for (double v : p.radius) r = std::max(r, v);
+  return r > 0.0 ? 2.0 * r : fallback;
+}
+
+bool spins_can_change(const Scene& s) {
+  return s.particle_collision.mu > 0.0 || s.wall_collision.mu > 0.0;
+}
+
+}  // namespace
+
+EventDriverSettings Simulation::driver_settings(const Scene& scene, const ParticleArrays& p) {
+  EventDriverSettings d;
+  d.domain = scene.domain;
+  d.particle = scene.particle_collision;
+  d.wall = scene.wall_collision;
+  d.remedy = scene.remedy;
+  d.spin = spins_can_change(scene);
+  const double dmax = largest_diameter(p, scene.particles.diameter_m);
+  double nu = 0.0;
+  for (double r : p.radius) nu += std::numbers::pi * r * r;
+  nu /= scene.domain.area();
+  d.cell_size_m = scene.engine.cell_size_m > 0.0 ? std::max(scene.engine.cell_size_m, dmax)
+                                                 : automatic_cell_size(dmax, nu);
+  d.max_events_per_step = scene.engine.max_events_per_step > 0
+                              ? scene.engine.max_events_per_step
+                              : 1000000 + 2000 * static_cast<std::uint64_t>(p.size());
+  return d;
+}
+
+Simulation::Simulation(const Scene& scene) : Simulation(scene, place_initial_particles(scene)) {}
+
+Simulation::Simulation(const Scene& scene, ParticleArrays initial)
+    : scene_(scene),
+      particles_(std::move(initial)),
+      driver_(particles_, driver_settings(scene_, particles_)) {
+  build_stages();
+}
+
+void Simulation::build_stages() {
+  // MODEL.md 3: (1) gas, (2) external forces, (3) free flight with collisions,
+  // (4) feed and removal. Stages a scene does not need are left out.
+  auto add = [&](StageKind kind, const char* name) {
+    stages_.push_back({kind, profile_.add_stage(name)});
+  };
+  if (scene_.gravity_m_s2.x != 0.0 || scene_.gravity_m_s2.y != 0.0)
+    add(StageKind::external_forces, "external_forces");
+  add(StageKind::free_flight, "free_flight");
+  if (scene_.domain.has_outflow()) add(StageKind::outflow, "outflow");
+}
+
+void Simulation::step() {
+  const double t_end = static_cast<double>(steps_ + 1) * scene_.dt_s;
+  for (const Stage& s : stages_) {
+    StageTimer timer(profile_, s.profile_slot);
+    switch (s.kind) {
+      case StageKind::external_forces: apply_external_forces(); break;
+      case StageKind::free_flight: driver_.advance_to(t_end); break;
+      case StageKind::outflow: remove_outflow(); break;
+    }
+  }
+  ++steps_;
+}
+
+void Simulation::run_until(double t_s) {
+  const auto target = static_cast<std::uint64_t>(std::llround(t_s / scene_.dt_s));
+  while (steps_ < target) step();
+}
+
+void Simulation::apply_external_forces() {
+  // MODEL.md 3 step 2: explicit first-order velocity update, m dv/dt = m g (Eq. 1).
+  const double gx = scene_.gravity_m_s2.x * scene_.dt_s;
+  const double gy = scene_.gravity_m_s2.y * scene_.dt_s;
+  double* vx = particles_.vx.data();
+  double* vy = particles_.vy.data();
+  const std::size_t n = particles_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    vx[i] += gx;
+    vy[i] += gy;
+  }
+  if (n > 0) driver_.invalidate();
+}
+
+void Simulation::remove_outflow() {
+  // MODEL.md 7: particles whose centre has crossed an outflow side leave at the end of the step.
+  const Domain& d = scene_.domain;
+  auto beyond = [&](std::size_t i) {
+    return (d.side(Side::left) == BoundaryKind::outflow && particles_.x[i] < 0.0) ||
+           (d.side(Side::right) == BoundaryKind::outflow && particles_.x[i] > d.width) ||
+           (d.side(Side::bottom) == BoundaryKind::outflow && particles_.y[i] < 0.0) ||
+           (d.side(Side::top) == BoundaryKind::outflow && particles_.y[i] > d.height);
+  };
+  bool any = false;
+  for (std::size_t i = particles_.size(); i-- > 0;) {
+    if (beyond(i)) {
+      particles_.swap_remove(i);
+      ++removed_;
+      any = true;
+    }
+  }
+  if (any) driver_.invalidate();
+}
+
+void Simulation::set_collision_params(const CollisionParams& particle, const CollisionParams& wall) {
+  scene_.particle_collision = particle;
+  scene_.wall_collision = wall;
+  driver_.set_particle_params(particle);
+  driver_.set_wall_params(wall);
+  driver_.set_spin(spins_can_change(scene_));
+}
+
+}  // namespace riser

@@ -1,0 +1,64 @@
+#pragma once
+// One run of a scene: the fixed external-force step of MODEL.md 3 with the collisions inside
+// it processed sequentially. The step is an explicit list of stages built from the scene, so
+// a scene gets only the stages it needs; each stage is timed into the profile.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/event_driver.hpp"
+#include "engine/particles.hpp"
+#include "engine/scene.hpp"
+#include "engine/stage_profile.hpp"
+
+namespace riser {
+
+// The neighbour-cell side the engine picks when the scene leaves engine.cell_size at 0:
+// about one particle per cell, never below one diameter (docs/performance.md).
+double automatic_cell_size(double diameter_m, double area_fraction);
+
+class Simulation {
+ public:
+  // Places the scene's initial particles (throws PlacementError if impossible).
+  explicit Simulation(const Scene& scene);
+  Simulation(const Scene& scene, ParticleArrays initial);
+
+  // Advances by one dt through every stage.
+  void step();
+  // Steps until time() reaches t (to within half a step).
+  void run_until(double t_s);
+
+  double time() const { return static_cast<double>(steps_) * scene_.dt_s; }
+  std::uint64_t steps() const { return steps_; }
+  const Scene& scene() const { return scene_; }
+  const ParticleArrays& particles() const { return particles_; }
+  const StageProfile& profile() const { return profile_; }
+  const EventCounters& event_counters() const { return driver_.counters(); }
+  const EventDriver& driver() const { return driver_; }
+  std::uint64_t particles_removed() const { return removed_; }
+
+  // Live changes, applied from the next step on.
+  void set_collision_params(const CollisionParams& particle, const CollisionParams& wall);
+
+ private:
+  enum class StageKind { external_forces, free_flight, outflow };
+  struct Stage {
+    StageKind kind;
+    int profile_slot;
+  };
+  void build_stages();
+  void apply_external_forces();
+  void remove_outflow();
+  static EventDriverSettings driver_settings(const Scene& scene, const ParticleArrays& p);
+
+  Scene scene_;
+  ParticleArrays particles_;
+  EventDriver driver_;
+  StageProfile profile_;
+  std::vector<Stage> stages_;
+  std::uint64_t steps_ = 0;
+  std::uint64_t removed_ = 0;
+};
+
+}  // namespace riser

@@ -1,0 +1,2 @@
+include(GoogleTest)
+add_executable(engine_tests test_placeholder.cpp)
