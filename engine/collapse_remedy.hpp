@@ -13,8 +13,10 @@ enum class CollapseModel {
 
 struct CollapseRemedy {
   CollapseModel model = CollapseModel::tc;
-  // About the Hertzian contact duration of 0.5 mm glass beads at 1 m/s (docs/model.md).
-  double tc_s = 1.0e-6;
+  // Below the Hertzian contact time of 0.5 mm glass beads (~1e-6 s at 1 m/s): with 1e-6 s a
+  // resting bed under gravity rattles elastically and costs 30 times more collisions per
+  // step (docs/model.md); any tc > 0 still ends a collapse, whose intervals shrink to zero.
+  double tc_s = 1.0e-7;
   double min_normal_speed_m_s = 1.0e-5;
 
   // True when the collision of partners last hit at times last_a, last_b (s), happening at

@@ -46,8 +46,9 @@ ImpulseResult collide_spheres(SphereState& a, SphereState& b, Vec2 n, const Coll
   const Vec2 j = parts.jn * n + parts.jt * parts.t;
   a.v -= j / a.mass;
   b.v += j / b.mass;
-  // w_a -= (R_a/I_a) n x J and w_b -= (R_b/I_b) n x J (same sign for both).
-  const double n_cross_j = cross(n, j);
+  // w_a -= (R_a/I_a) n x J and w_b -= (R_b/I_b) n x J (same sign for both); n x J is
+  // Jt (n x t) exactly, so a purely normal impulse leaves spins untouched to the last bit.
+  const double n_cross_j = parts.jt * cross(n, parts.t);
   a.omega -= a.radius / a.inertia * n_cross_j;
   b.omega -= b.radius / b.inertia * n_cross_j;
   return {j, dot(n, c0), parts.regime};
@@ -69,7 +70,7 @@ ImpulseResult collide_wall(SphereState& a, Vec2 n, const CollisionParams& p) {
   if (parts.regime == ContactRegime::none) return {};
   const Vec2 j = parts.jn * n + parts.jt * parts.t;
   a.v -= j / a.mass;
-  a.omega -= a.radius / a.inertia * cross(n, j);
+  a.omega -= a.radius / a.inertia * parts.jt * cross(n, parts.t);
   return {j, dot(n, c0), parts.regime};
 }
 

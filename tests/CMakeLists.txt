@@ -1,2 +1,24 @@
 include(GoogleTest)
-add_executable(engine_tests test_placeholder.cpp)
+
+# Fast tests of the engine and the CLI (run by `make test`).
+add_executable(engine_tests
+  test_bouncing_ball.cpp
+  test_collision_model.cpp
+  test_collision_time.cpp
+  test_dense_bed.cpp
+  test_event_driver.cpp
+  test_event_heap.cpp
+  test_haff.cpp
+  test_scene_loader.cpp
+  test_wall_impacts.cpp
+)
+target_link_libraries(engine_tests PRIVATE riser_engine riser_options GTest::gtest_main)
+target_compile_definitions(engine_tests PRIVATE RISER_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
+gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(cli_tests test_cli.cpp)
+target_link_libraries(cli_tests PRIVATE riser_options GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_tests PRIVATE RISER_CLI="$<TARGET_FILE:riser>"
+                                             RISER_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
+add_dependencies(cli_tests riser)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,142 @@
+// The riser executable as a user meets it: exit codes, messages, outputs.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status;
+  std::string output;  // stdout and stderr together
+};
+
+Result riser(const std::string& args) {
+  const std::string cmd = std::string(RISER_CLI) + " " + args + " 2>&1";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (pipe && std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int raw = pipe ? ::pclose(pipe) : -1;
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("riser_cli_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+const std::string kPreset = std::string(RISER_PRESETS_DIR) + "/granular-gas.toml";
+
+TEST(Cli, HelpAndVersion) {
+  auto r = riser("--help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("run"), std::string::npos);
+  r = riser("--version");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("riser 0."), std::string::npos);
+  r = riser("run --help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("--set"), std::string::npos);
+}
+
+TEST(Cli, UsageErrorsExitWith2) {
+  EXPECT_EQ(riser("").status, 2);
+  EXPECT_EQ(riser("frobnicate").status, 2);
+  EXPECT_EQ(riser("run /no/such/scene.toml").status, 2);
+}
+
+TEST(Cli, BadSceneValuesExitWith2NamingTheKey) {
+  const auto dir = temp_dir("bad");
+  auto r = riser("run " + kPreset + " --set collision.e=1.5 --out " + dir.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("collision.e"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "summary.json"));  // refused before the run
+  r = riser("run " + kPreset + " --set particles.diameter=-1 --out " + dir.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("particles.diameter"), std::string::npos) << r.output;
+  r = riser("run " + kPreset + " --set time.dt=0 --out " + dir.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("time.dt"), std::string::npos) << r.output;
+
+  const fs::path bad = dir / "bad.toml";
+  std::ofstream(bad) << "title = \"x\"\n[domain]\nwidth = 0.01\nheight = 0.01\n"
+                        "[particles]\ndiameter = 5e-4\ndensity = 2620\n[[particles.list]]\n"
+                        "x = 0.005\ny = 0.005\n[[particles.list]]\nx = 0.0051\ny = 0.005\n"
+                        "[time]\ndt = 1e-4\nend = 0.01\n";
+  r = riser("run " + bad.string() + " --out " + dir.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("bad.toml:11:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("overlaps particle 0"), std::string::npos) << r.output;
+}
+
+TEST(Cli, RunWritesTheDocumentedOutputs) {
+  const auto dir = temp_dir("run");
+  const auto r = riser("run " + kPreset + " --until 0.05 --out " + dir.string() + " -q");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"summary.json", "timeseries.csv", "particles.csv"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  std::ifstream in(dir / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  for (const char* key : {"sim_time_s", "steps", "particles", "collisions_pp", "collisions_pw",
+                          "collapse_remedies", "wall_time_s", "stage_profile", "kinetic_energy_j",
+                          "momentum"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_NEAR(j["sim_time_s"].get<double>(), 0.05, 1e-12);
+  EXPECT_EQ(j["steps"].get<int>(), 50);
+  EXPECT_TRUE(j["stage_profile"].contains("free_flight"));
+  EXPECT_FALSE(j["stage_profile"].contains("external_forces"));  // no gravity in this scene
+  EXPECT_TRUE(j["kinetic_energy_j"].contains("rotational"));
+  // timeseries: header plus one row per 0.005 s from 0 to 0.05.
+  std::ifstream ts(dir / "timeseries.csv");
+  int lines = 0;
+  for (std::string l; std::getline(ts, l);) ++lines;
+  EXPECT_EQ(lines, 1 + 11);
+  // No temporary files are left behind by the atomic writes.
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+}
+
+TEST(Cli, SameSceneTwiceGivesIdenticalParticles) {
+  const auto a = temp_dir("det_a"), b = temp_dir("det_b");
+  ASSERT_EQ(riser("run " + kPreset + " --until 0.05 -q --out " + a.string()).status, 0);
+  ASSERT_EQ(riser("run " + kPreset + " --until 0.05 -q --out " + b.string()).status, 0);
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  EXPECT_EQ(slurp(a / "particles.csv"), slurp(b / "particles.csv"));
+}
+
+TEST(Cli, ParticleSnapshotsAtIntervals) {
+  const auto dir = temp_dir("snap");
+  ASSERT_EQ(riser("run " + kPreset + " --until 0.03 -q --set output.particles_interval=0.01 --out " +
+                  dir.string()).status, 0);
+  for (int k = 0; k <= 3; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "particles_%05d.csv", k);
+    EXPECT_TRUE(fs::exists(dir / name)) << name;
+  }
+}
+
+TEST(Cli, CheckValidatesWithoutRunning) {
+  auto r = riser("check " + kPreset);
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("OK"), std::string::npos);
+  r = riser("check " + kPreset + " --set collision.mu=-2");
+  EXPECT_EQ(r.status, 2);
+}
+
+}  // namespace

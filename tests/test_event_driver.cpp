@@ -1,0 +1,268 @@
+// The event-driven engine: against a brute-force all-pairs reference, and the invariants
+// MODEL.md 2 lists (energy, momentum, no overlap, a finished step every step).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "engine/collision_model.hpp"
+#include "engine/collision_time.hpp"
+#include "engine/diagnostics.hpp"
+#include "engine/run_recorder.hpp"
+#include "engine/simulation.hpp"
+#include "scene_builders.hpp"
+
+namespace riser {
+namespace {
+
+// The simplest correct event-driven code: all pairs, everything synchronised, one event at
+// a time. Slow, obviously right, and sharing only the collision kernel with the engine.
+void reference_advance(ParticleArrays& p, const Scene& s, double t_end, std::uint64_t& events) {
+  const Domain& d = s.domain;
+  const int n = static_cast<int>(p.size());
+  double t = 0.0;
+  while (true) {
+    double best = kNever;
+    int a = -1, b = -1, wall = -1;
+    for (int i = 0; i < n; ++i) {
+      for (int j = i + 1; j < n; ++j) {
+        double rx = p.x[i] - p.x[j], ry = p.y[i] - p.y[j];
+        if (d.periodic_x()) rx -= d.width * std::nearbyint(rx / d.width);
+        if (d.periodic_y()) ry -= d.height * std::nearbyint(ry / d.height);
+        const double tc = pair_contact_time(rx, ry, p.vx[i] - p.vx[j], p.vy[i] - p.vy[j],
+                                            p.radius[i] + p.radius[j]);
+        if (tc < best) best = tc, a = i, b = j, wall = -1;
+      }
+      const double tw[4] = {
+          d.reflects(Side::left) ? wall_contact_time(p.x[i], p.vx[i], p.radius[i], 0, false) : kNever,
+          d.reflects(Side::right) ? wall_contact_time(p.x[i], p.vx[i], p.radius[i], d.width, true) : kNever,
+          d.reflects(Side::bottom) ? wall_contact_time(p.y[i], p.vy[i], p.radius[i], 0, false) : kNever,
+          d.reflects(Side::top) ? wall_contact_time(p.y[i], p.vy[i], p.radius[i], d.height, true) : kNever};
+      for (int k = 0; k < 4; ++k)
+        if (tw[k] < best) best = tw[k], a = i, b = -1, wall = k;
+    }
+    const double step = std::min(best, t_end - t);
+    for (int i = 0; i < n; ++i) {
+      p.x[i] += p.vx[i] * step;
+      p.y[i] += p.vy[i] * step;
+    }
+    t += step;
+    if (best > step || a < 0) return;
+    ++events;
+    if (b >= 0) {
+      double rx = p.x[b] - p.x[a], ry = p.y[b] - p.y[a];
+      if (d.periodic_x()) rx -= d.width * std::nearbyint(rx / d.width);
+      if (d.periodic_y()) ry -= d.height * std::nearbyint(ry / d.height);
+      const double dist = std::hypot(rx, ry);
+      SphereState sa{{p.vx[a], p.vy[a]}, p.omega[a], p.radius[a], p.mass[a], p.inertia[a]};
+      SphereState sb{{p.vx[b], p.vy[b]}, p.omega[b], p.radius[b], p.mass[b], p.inertia[b]};
+      collide_spheres(sa, sb, {rx / dist, ry / dist}, s.particle_collision);
+      p.vx[a] = sa.v.x, p.vy[a] = sa.v.y, p.omega[a] = sa.omega;
+      p.vx[b] = sb.v.x, p.vy[b] = sb.v.y, p.omega[b] = sb.omega;
+    } else {
+      const Vec2 normals[4] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+      SphereState sa{{p.vx[a], p.vy[a]}, p.omega[a], p.radius[a], p.mass[a], p.inertia[a]};
+      collide_wall(sa, normals[wall], s.wall_collision);
+      p.vx[a] = sa.v.x, p.vy[a] = sa.v.y, p.omega[a] = sa.omega;
+    }
+  }
+}
+
+struct ReferenceCase {
+  bool periodic;
+  double cell_factor;
+};
+
+class AgainstReference : public ::testing::TestWithParam<ReferenceCase> {};
+
+TEST_P(AgainstReference, SameTrajectoriesAsAllPairsCode) {
+  const auto param = GetParam();
+  Scene s = param.periodic ? test::periodic_box(0.006, 0.005) : test::walled_box(0.006, 0.005);
+  test::random_gas(s, 0.25, 0.05);
+  s.particle_collision = {0.9, 0.3, 0.1};
+  s.wall_collision = {0.8, 0.2, 0.0};
+  s.remedy.model = CollapseModel::none;  // the reference has no remedy
+  s.engine.cell_size_m = param.cell_factor * s.particles.diameter_m;
+  s.dt_s = 1e-3;
+  Simulation sim(s);
+  ParticleArrays ref = sim.particles();
+  const int n = static_cast<int>(ref.size());
+  ASSERT_GT(n, 20);
+  std::uint64_t ref_events = 0;
+  // Short enough that round-off, amplified at each collision, stays far below tolerance.
+  const int steps = 4;
+  for (int k = 1; k <= steps; ++k) {
+    sim.step();
+    reference_advance(ref, s, s.dt_s, ref_events);
+  }
+  const auto& c = sim.event_counters();
+  EXPECT_EQ(c.collisions_pp + c.collisions_pw, ref_events);
+  EXPECT_GT(ref_events, 20u);
+  const double tol = 1e-9 * s.particles.diameter_m;
+  for (int i = 0; i < n; ++i) {
+    double dx = sim.particles().x[i] - ref.x[i], dy = sim.particles().y[i] - ref.y[i];
+    if (s.domain.periodic_x()) dx -= s.domain.width * std::nearbyint(dx / s.domain.width);
+    if (s.domain.periodic_y()) dy -= s.domain.height * std::nearbyint(dy / s.domain.height);
+    EXPECT_NEAR(dx, 0.0, tol) << i;
+    EXPECT_NEAR(dy, 0.0, tol) << i;
+    EXPECT_NEAR(sim.particles().vx[i], ref.vx[i], 1e-9) << i;
+    EXPECT_NEAR(sim.particles().omega[i], ref.omega[i], 1e-5) << i;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Boundaries, AgainstReference,
+                         ::testing::Values(ReferenceCase{false, 1.0}, ReferenceCase{true, 1.0},
+                                           ReferenceCase{false, 2.5}, ReferenceCase{true, 1.7}));
+
+TEST(EventDriver, ElasticSmoothWalledBoxKeepsEnergyOver1e5Collisions) {
+  Scene s = test::walled_box(0.02, 0.02);
+  test::random_gas(s, 0.2, 0.5);
+  s.particle_collision = s.wall_collision = {1.0, 0.0, 0.0};
+  s.dt_s = 1e-3;
+  Simulation sim(s);
+  const double e0 = measure_energy_momentum(sim.particles()).total_j();
+  while (sim.event_counters().collisions_pp + sim.event_counters().collisions_pw < 100000) sim.step();
+  const double e1 = measure_energy_momentum(sim.particles()).total_j();
+  EXPECT_NEAR(e1 / e0, 1.0, 1e-12);
+  EXPECT_LE(measure_overlap(sim.particles(), s.domain).max_depth_m, 1e-9 * s.particles.diameter_m);
+}
+
+TEST(EventDriver, PeriodicBoxConservesMomentumAndNeverGainsEnergy) {
+  Scene s = test::periodic_box(0.02, 0.02);
+  test::random_gas(s, 0.3, 0.5);
+  s.particle_collision = {0.8, 0.4, 0.0};
+  s.dt_s = 1e-3;
+  Simulation sim(s);
+  auto em0 = measure_energy_momentum(sim.particles());
+  const double pscale = em0.mass_kg * std::sqrt(2 * 0.5);
+  double e_prev = em0.total_j();
+  for (int k = 0; k < 200; ++k) {
+    sim.step();
+    const auto em = measure_energy_momentum(sim.particles());
+    ASSERT_LE(em.total_j(), e_prev * (1 + 1e-12)) << k;
+    e_prev = em.total_j();
+    EXPECT_NEAR(em.momentum.x, em0.momentum.x, 1e-12 * pscale);
+    EXPECT_NEAR(em.momentum.y, em0.momentum.y, 1e-12 * pscale);
+  }
+  EXPECT_GT(sim.event_counters().collisions_pp, 10000u);
+}
+
+TEST(EventDriver, NoOverlapInLongDenseRuns) {
+  // A dense (area fraction 0.6), frictional, inelastic gas in a closed box: the hard case
+  // for round-off. Overlap and containment are measured after every step.
+  Scene s = test::walled_box(0.01, 0.01);
+  test::random_gas(s, 0.6, 0.5);
+  s.particle_collision = {0.9, 0.3, 0.0};
+  s.wall_collision = {0.9, 0.5, 0.0};
+  s.dt_s = 1e-4;
+  Simulation sim(s);
+  const double d = s.particles.diameter_m;
+  double worst = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    sim.step();
+    worst = std::max(worst, measure_overlap(sim.particles(), s.domain).max_depth_m);
+    ASSERT_EQ(count_outside(sim.particles(), s.domain, 1e-12), 0);
+  }
+  EXPECT_LE(worst, 1e-9 * d);
+  EXPECT_GT(sim.event_counters().collisions_pp, 20 * sim.particles().size());
+}
+
+TEST(EventDriver, SameSceneAndSeedGiveIdenticalResults) {
+  Scene s = test::periodic_box(0.01, 0.01);
+  test::random_gas(s, 0.3, 0.5);
+  s.particle_collision = {0.9, 0.28, 0.0};
+  s.seed = 42;
+  Simulation a(s), b(s);
+  for (int k = 0; k < 100; ++k) {
+    a.step();
+    b.step();
+  }
+  EXPECT_EQ(particles_csv(a.particles()), particles_csv(b.particles()));
+  s.seed = 43;
+  Simulation c(s);
+  for (int k = 0; k < 100; ++k) c.step();
+  EXPECT_NE(particles_csv(a.particles()), particles_csv(c.particles()));
+}
+
+TEST(EventDriver, NeighbourCellSizeDoesNotChangeTheResult) {
+  // Within the horizon where round-off stays small, any legal cell size gives the same
+  // trajectories.
+  Scene s = test::periodic_box(0.01, 0.01);
+  test::random_gas(s, 0.2, 0.5);
+  s.particle_collision = {0.9, 0.0, 0.0};
+  s.dt_s = 1e-3;
+  s.engine.cell_size_m = 5e-4;
+  Simulation a(s);
+  s.engine.cell_size_m = 1.6e-3;
+  Simulation b(s);
+  for (int k = 0; k < 3; ++k) {
+    a.step();
+    b.step();
+  }
+  EXPECT_EQ(a.event_counters().collisions_pp, b.event_counters().collisions_pp);
+  for (std::size_t i = 0; i < a.particles().size(); ++i)
+    EXPECT_NEAR(a.particles().vx[i], b.particles().vx[i], 1e-9);
+}
+
+// Three particles on a line, the outer two hitting the middle one at the same instant with
+// e = 0: without a remedy the burst of collisions at that instant only ends when round-off
+// makes the relative speeds exactly zero (an inelastic collapse cut short by floating point).
+Scene collapsing_triplet(CollapseModel model, std::uint64_t cap) {
+  Scene s = test::walled_box(0.02, 0.01);
+  const double y = 0.005;
+  s.particles.list = {{0.0090, y, 1.0, 0.0, 0.0}, {0.0100, y, 0.0, 0.0, 0.0}, {0.0110, y, -1.0, 0.0, 0.0}};
+  s.particle_collision = {0.0, 0.0, 0.0};
+  s.remedy.model = model;
+  s.engine.max_events_per_step = cap;
+  s.dt_s = 1e-3;
+  return s;
+}
+
+TEST(EventDriver, CollapseWithoutRemedyIsLongBurst) {
+  Simulation sim(collapsing_triplet(CollapseModel::none, 1000000));
+  sim.step();
+  EXPECT_GT(sim.event_counters().collisions_pp, 40u);
+  EXPECT_EQ(sim.event_counters().collapse_remedies, 0u);
+}
+
+TEST(EventDriver, StepOverTheEventCapStopsWithDiagnostic) {
+  Simulation sim(collapsing_triplet(CollapseModel::none, 30));
+  try {
+    sim.step();
+    FAIL() << "the step finished despite the cap";
+  } catch (const StepFailure& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("engine.max_events_per_step = 30"), std::string::npos) << what;
+    EXPECT_NE(what.find("collision.collapse_model"), std::string::npos) << what;
+    EXPECT_NE(what.find("particle id"), std::string::npos) << what;
+  }
+}
+
+TEST(EventDriver, TcModelEndsTheBurstAndCountsIt) {
+  Simulation sim(collapsing_triplet(CollapseModel::tc, 30));
+  sim.step();  // finishes under the same cap
+  EXPECT_GT(sim.event_counters().collapse_remedies, 0u);
+  EXPECT_LT(sim.event_counters().collisions_pp, 10u);
+  EXPECT_LE(measure_overlap(sim.particles(), sim.scene().domain).max_depth_m, 1e-9 * 5e-4);
+}
+
+TEST(EventDriver, NormalSpeedRemedyMakesSlowCollisionsElastic) {
+  Scene s = collapsing_triplet(CollapseModel::normal_speed, 30);
+  s.remedy.min_normal_speed_m_s = 0.3;
+  Simulation sim(s);
+  sim.step();
+  EXPECT_GT(sim.event_counters().collapse_remedies, 0u);
+}
+
+TEST(EventDriver, SmoothScenesLeaveSpinsAlone) {
+  Scene s = test::walled_box(0.01, 0.01);
+  test::random_gas(s, 0.3, 0.5);
+  s.particle_collision = s.wall_collision = {0.9, 0.0, 0.0};
+  Simulation sim(s);
+  EXPECT_FALSE(sim.driver().settings().spin);
+  for (int k = 0; k < 20; ++k) sim.step();
+  for (double w : sim.particles().omega) EXPECT_EQ(w, 0.0);
+}
+
+}  // namespace
+}  // namespace riser
