@@ -2,6 +2,7 @@
 # nlohmann-json.
 add_library(riser_engine STATIC
   atomic_file.cpp
+  calendar_queue.cpp
   cell_grid.cpp
   collision_model.cpp
   diagnostics.cpp

@@ -28,7 +28,7 @@ class CellGrid {
     return std::clamp(static_cast<int>(std::floor(y * inv_ly_)), 0, ny_ - 1);
   }
   int index(int ix, int iy) const { return iy * nx_ + ix; }
-  int column(int cell) const { return cell % nx_; }
+  int column(int cell) const { return cell - row(cell) * nx_; }
   int row(int cell) const { return cell / nx_; }
 
   // Empties the grid and sizes it for n particles.
@@ -51,24 +51,22 @@ class CellGrid {
   template <class F>
   void for_each_neighbour_cell(int cell, F&& f) const {
     const int ix = column(cell), iy = row(cell);
+    const int cols[3] = {shifted_column(ix, -1), ix, shifted_column(ix, 1)};
     for (int dy = -1; dy <= 1; ++dy) {
       const int jy = shifted_row(iy, dy);
       if (jy < 0) continue;
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int jx = shifted_column(ix, dx);
-        if (jx < 0) continue;
-        f(index(jx, jy));
-      }
+      const int base = jy * nx_;
+      for (int jx : cols)
+        if (jx >= 0) f(base + jx);
     }
   }
 
  private:
+  // |d| <= 1 in every use, so one add or subtract wraps (no integer division).
   static int shift(int i, int d, int n, bool periodic) {
-    int j = i + d;
-    if (j < 0 || j >= n) {
-      if (!periodic) return -1;
-      j = (j + n) % n;
-    }
+    const int j = i + d;
+    if (j < 0) return periodic ? j + n : -1;
+    if (j >= n) return periodic ? j - n : -1;
     return j;
   }
 

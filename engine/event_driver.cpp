@@ -15,33 +15,68 @@ EventDriver::EventDriver(ParticleArrays& particles, EventDriverSettings settings
   grid_.configure(settings_.domain, settings_.cell_size_m);
 }
 
+void EventDriver::cell_insert(int i, int cell) {
+  Flight& q = f_[i];
+  const int h = head_[cell];
+  q.next = h;
+  q.prev = -1;
+  if (h >= 0) f_[h].prev = i;
+  head_[cell] = i;
+  q.cell = cell;
+}
+
+void EventDriver::cell_remove(int i) {
+  const Flight& q = f_[i];
+  if (q.prev >= 0) {
+    f_[q.prev].next = q.next;
+  } else {
+    head_[q.cell] = q.next;
+  }
+  if (q.next >= 0) f_[q.next].prev = q.prev;
+}
+
+void EventDriver::sort_by_cell() {
+  // Slots in cell order (a counting sort), so that particles near in space are near in
+  // memory and a prediction touches a few cache lines, not one per neighbour.
+  const int n = static_cast<int>(p_.size());
+  const Domain& dom = settings_.domain;
+  std::vector<int> cell(n), start(grid_.cell_count() + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    // Periodic images are folded back here, where no prediction depends on them yet.
+    if (dom.periodic_x()) p_.x[i] -= dom.width * std::floor(p_.x[i] / dom.width);
+    if (dom.periodic_y()) p_.y[i] -= dom.height * std::floor(p_.y[i] / dom.height);
+    cell[i] = grid_.index(grid_.column_of(p_.x[i]), grid_.row_of(p_.y[i]));
+    ++start[cell[i] + 1];
+  }
+  for (int c = 0; c < grid_.cell_count(); ++c) start[c + 1] += start[c];
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[start[cell[i]]++] = i;
+  p_.permute(order);
+}
+
 void EventDriver::rebuild() {
   const int n = static_cast<int>(p_.size());
   const Domain& dom = settings_.domain;
-  t_local_.assign(n, now_);
-  count_.assign(n, 0);
-  // A rebuild after feed or removal renumbers slots; the TC clock restarts, which at
-  // worst lets one collision per particle dissipate that the remedy would have spared.
-  last_collision_.assign(n, -std::numeric_limits<double>::infinity());
+  sort_by_cell();
+  f_.resize(n);
+  head_.assign(grid_.cell_count(), -1);
+  // Inserted in reverse so that each cell's list runs in slot order.
+  for (int i = n - 1; i >= 0; --i) {
+    f_[i] = Flight{p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], now_, p_.radius[i], -1, -1, -1, 0};
+    cell_insert(i, grid_.index(grid_.column_of(p_.x[i]), grid_.row_of(p_.y[i])));
+  }
   event_time_.assign(n, kNever);
   event_partner_.assign(n, kNoPartner);
   event_partner_count_.assign(n, 0);
   cross_time_.assign(n, kNever);
   cross_dir_.assign(n, 0);
 
-  grid_.reset(n);
-  for (int i = 0; i < n; ++i) {
-    // Periodic images are folded back here, where no prediction depends on them yet.
-    if (dom.periodic_x()) p_.x[i] -= dom.width * std::floor(p_.x[i] / dom.width);
-    if (dom.periodic_y()) p_.y[i] -= dom.height * std::floor(p_.y[i] / dom.height);
-    grid_.insert(i, grid_.index(grid_.column_of(p_.x[i]), grid_.row_of(p_.y[i])));
-  }
   auto pair = [&](int i, int j) {
-    double rx = p_.x[i] - p_.x[j], ry = p_.y[i] - p_.y[j];
+    const Flight &a = f_[i], &b = f_[j];
+    double rx = a.x - b.x, ry = a.y - b.y;
     if (dom.periodic_x()) rx -= dom.width * std::nearbyint(rx / dom.width);
     if (dom.periodic_y()) ry -= dom.height * std::nearbyint(ry / dom.height);
-    const double t = pair_contact_time(rx, ry, p_.vx[i] - p_.vx[j], p_.vy[i] - p_.vy[j],
-                                       p_.radius[i] + p_.radius[j]);
+    const double t = pair_contact_time(rx, ry, a.vx - b.vx, a.vy - b.vy, a.r + b.r);
     if (t < kNever) {
       consider(i, j, now_ + t);
       consider(j, i, now_ + t);
@@ -50,10 +85,10 @@ void EventDriver::rebuild() {
   // Each unordered pair once: later entries of the same cell, then 4 forward cells.
   static constexpr int kForward[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
   for (int i = 0; i < n; ++i) {
-    predict_wall(i, p_.x[i], p_.y[i]);
+    predict_wall(i, f_[i].x, f_[i].y);
     predict_crossing(i);
-    for (int j = grid_.next(i); j >= 0; j = grid_.next(j)) pair(i, j);
-    const int cell = grid_.cell_of(i);
+    for (int j = f_[i].next; j >= 0; j = f_[j].next) pair(i, j);
+    const int cell = f_[i].cell;
     const int ix = grid_.column(cell), iy = grid_.row(cell);
     for (const auto& d : kForward) {
       const int jx = grid_.shifted_column(ix, d[0]);
@@ -61,7 +96,7 @@ void EventDriver::rebuild() {
       if (jx < 0 || jy < 0) continue;
       const int other = grid_.index(jx, jy);
       if (other == cell) continue;
-      for (int j = grid_.first(other); j >= 0; j = grid_.next(j)) pair(i, j);
+      for (int j = head_[other]; j >= 0; j = f_[j].next) pair(i, j);
     }
   }
   std::vector<double> keys(n);
@@ -75,87 +110,86 @@ void EventDriver::consider(int i, int partner, double time) {
   if (time < event_time_[i]) {
     event_time_[i] = time;
     event_partner_[i] = partner;
-    event_partner_count_[i] = partner >= 0 ? count_[partner] : 0;
+    event_partner_count_[i] = partner >= 0 ? f_[partner].count : 0;
   }
 }
 
 void EventDriver::predict(int i) {
-  event_time_[i] = kNever;
-  event_partner_[i] = kNoPartner;
-  const double dt = now_ - t_local_[i];
-  const double xi = p_.x[i] + p_.vx[i] * dt;
-  const double yi = p_.y[i] + p_.vy[i] * dt;
-  grid_.for_each_neighbour_cell(grid_.cell_of(i),
-                                [&](int cell) { predict_pairs_in_cell(i, cell, xi, yi); });
+  const Flight& q = f_[i];
+  const double dt = now_ - q.t;
+  const double xi = q.x + q.vx * dt;
+  const double yi = q.y + q.vy * dt;
+  double best = kNever;
+  int partner = kNoPartner;
+  grid_.for_each_neighbour_cell(
+      q.cell, [&](int cell) { predict_pairs_in_cell(i, cell, xi, yi, best, partner); });
+  event_time_[i] = best;
+  event_partner_[i] = partner;
+  event_partner_count_[i] = partner >= 0 ? f_[partner].count : 0;
   predict_wall(i, xi, yi);
   schedule(i);
 }
 
-void EventDriver::predict_pairs_in_cell(int i, int cell, double xi, double yi) {
+void EventDriver::predict_pairs_in_cell(int i, int cell, double xi, double yi, double& best,
+                                        int& partner) {
   const Domain& dom = settings_.domain;
   const double w = dom.width, h = dom.height;
   const bool px = dom.periodic_x(), py = dom.periodic_y();
-  const double* x = p_.x.data();
-  const double* y = p_.y.data();
-  const double* vx = p_.vx.data();
-  const double* vy = p_.vy.data();
-  const double* rad = p_.radius.data();
-  const double* tl = t_local_.data();
-  const double vxi = vx[i], vyi = vy[i], ri = rad[i];
-  for (int j = grid_.first(cell); j >= 0; j = grid_.next(j)) {
+  const Flight* f = f_.data();
+  const double vxi = f[i].vx, vyi = f[i].vy, ri = f[i].r, now = now_;
+  for (int j = head_[cell]; j >= 0; j = f[j].next) {
     if (j == i) continue;
-    const double dtj = now_ - tl[j];
-    double rx = xi - (x[j] + vx[j] * dtj);
-    double ry = yi - (y[j] + vy[j] * dtj);
+    const Flight& q = f[j];
+    const double dtj = now - q.t;
+    double rx = xi - (q.x + q.vx * dtj);
+    double ry = yi - (q.y + q.vy * dtj);
     // Minimum image: both centres lie inside their cells, so one shift suffices.
     if (px) rx += rx > 0.5 * w ? -w : (rx < -0.5 * w ? w : 0.0);
     if (py) ry += ry > 0.5 * h ? -h : (ry < -0.5 * h ? h : 0.0);
-    const double t = pair_contact_time(rx, ry, vxi - vx[j], vyi - vy[j], ri + rad[j]);
-    if (now_ + t < event_time_[i]) {
-      event_time_[i] = now_ + t;
-      event_partner_[i] = j;
-      event_partner_count_[i] = count_[j];
+    const double t = now + pair_contact_time(rx, ry, vxi - q.vx, vyi - q.vy, ri + q.r);
+    if (t < best) {
+      best = t;
+      partner = j;
     }
   }
 }
 
 void EventDriver::predict_wall(int i, double xi, double yi) {
   const Domain& dom = settings_.domain;
-  const double r = p_.radius[i];
+  const Flight& q = f_[i];
   if (dom.reflects(Side::left))
-    consider(i, kWallLeft, now_ + wall_contact_time(xi, p_.vx[i], r, 0.0, false));
+    consider(i, kWallLeft, now_ + wall_contact_time(xi, q.vx, q.r, 0.0, false));
   if (dom.reflects(Side::right))
-    consider(i, kWallRight, now_ + wall_contact_time(xi, p_.vx[i], r, dom.width, true));
+    consider(i, kWallRight, now_ + wall_contact_time(xi, q.vx, q.r, dom.width, true));
   if (dom.reflects(Side::bottom))
-    consider(i, kWallBottom, now_ + wall_contact_time(yi, p_.vy[i], r, 0.0, false));
+    consider(i, kWallBottom, now_ + wall_contact_time(yi, q.vy, q.r, 0.0, false));
   if (dom.reflects(Side::top))
-    consider(i, kWallTop, now_ + wall_contact_time(yi, p_.vy[i], r, dom.height, true));
+    consider(i, kWallTop, now_ + wall_contact_time(yi, q.vy, q.r, dom.height, true));
 }
 
 void EventDriver::predict_crossing(int i) {
   // Border cells on non-periodic sides extend without limit, so a particle beyond an
   // outflow stays in the last row until it is removed at the end of the step.
-  const int cell = grid_.cell_of(i);
-  const int ix = grid_.column(cell), iy = grid_.row(cell);
-  const double vx = p_.vx[i], vy = p_.vy[i];
+  const Flight& q = f_[i];
+  const int ix = grid_.column(q.cell), iy = grid_.row(q.cell);
   double tx = kNever, ty = kNever;
   std::int8_t dx = 0, dy = 2;
-  if (vx > 0.0 && grid_.shifted_column(ix, 1) >= 0) {
-    tx = ((ix + 1) * grid_.cell_width() - p_.x[i]) / vx;
-  } else if (vx < 0.0 && grid_.shifted_column(ix, -1) >= 0) {
-    tx = (ix * grid_.cell_width() - p_.x[i]) / vx;
+  if (q.vx > 0.0 && grid_.shifted_column(ix, 1) >= 0) {
+    tx = ((ix + 1) * grid_.cell_width() - q.x) / q.vx;
+  } else if (q.vx < 0.0 && grid_.shifted_column(ix, -1) >= 0) {
+    tx = (ix * grid_.cell_width() - q.x) / q.vx;
     dx = 1;
   }
-  if (vy > 0.0 && grid_.shifted_row(iy, 1) >= 0) {
-    ty = ((iy + 1) * grid_.cell_height() - p_.y[i]) / vy;
-  } else if (vy < 0.0 && grid_.shifted_row(iy, -1) >= 0) {
-    ty = (iy * grid_.cell_height() - p_.y[i]) / vy;
+  if (q.vy > 0.0 && grid_.shifted_row(iy, 1) >= 0) {
+    ty = ((iy + 1) * grid_.cell_height() - q.y) / q.vy;
+  } else if (q.vy < 0.0 && grid_.shifted_row(iy, -1) >= 0) {
+    ty = (iy * grid_.cell_height() - q.y) / q.vy;
     dy = 3;
   }
   const double t = std::min(tx, ty);
   cross_dir_[i] = tx <= ty ? dx : dy;
   // Round-off can put a centre a hair outside its cell: cross at once, never in the past.
-  cross_time_[i] = t < kNever ? t_local_[i] + std::max(t, 0.0) : kNever;
+  cross_time_[i] = t < kNever ? q.t + std::max(t, 0.0) : kNever;
 }
 
 void EventDriver::advance_to(double t_end) {
@@ -188,35 +222,35 @@ void EventDriver::handle_crossing(int i) {
   ++counters_.cell_crossings;
   const Domain& dom = settings_.domain;
   bring_to(i, cross_time_[i]);
-  const int cell = grid_.cell_of(i);
-  int ix = grid_.column(cell), iy = grid_.row(cell);
+  Flight& q = f_[i];
+  int ix = grid_.column(q.cell), iy = grid_.row(q.cell);
   const int dir = cross_dir_[i];
   // The new cell follows from the crossing direction, not from the (rounded) position.
   if (dir == 0) {
-    if (ix == grid_.nx() - 1) p_.x[i] -= dom.width;
+    if (ix == grid_.nx() - 1) q.x -= dom.width;
     ix = grid_.shifted_column(ix, 1);
   } else if (dir == 1) {
-    if (ix == 0) p_.x[i] += dom.width;
+    if (ix == 0) q.x += dom.width;
     ix = grid_.shifted_column(ix, -1);
   } else if (dir == 2) {
-    if (iy == grid_.ny() - 1) p_.y[i] -= dom.height;
+    if (iy == grid_.ny() - 1) q.y -= dom.height;
     iy = grid_.shifted_row(iy, 1);
   } else {
-    if (iy == 0) p_.y[i] += dom.height;
+    if (iy == 0) q.y += dom.height;
     iy = grid_.shifted_row(iy, -1);
   }
-  grid_.move(i, grid_.index(ix, iy));
+  cell_remove(i);
+  cell_insert(i, grid_.index(ix, iy));
   predict_crossing(i);
 
   const int partner = event_partner_[i];
-  if (partner >= 0 && count_[partner] != event_partner_count_[i]) {
+  if (partner >= 0 && f_[partner].count != event_partner_count_[i]) {
     ++counters_.stale_events;
     predict(i);
     return;
   }
   // The held prediction is still exact; only the strip of cells that just came into the
   // neighbourhood can hold an earlier partner.
-  const double xi = p_.x[i], yi = p_.y[i];
   for (int k = -1; k <= 1; ++k) {
     int jx = ix, jy = iy;
     if (dir == 0) { jx = grid_.shifted_column(ix, 1); jy = grid_.shifted_row(iy, k); }
@@ -224,7 +258,10 @@ void EventDriver::handle_crossing(int i) {
     if (dir == 2) { jy = grid_.shifted_row(iy, 1); jx = grid_.shifted_column(ix, k); }
     if (dir == 3) { jy = grid_.shifted_row(iy, -1); jx = grid_.shifted_column(ix, k); }
     if (jx < 0 || jy < 0) continue;
-    predict_pairs_in_cell(i, grid_.index(jx, jy), xi, yi);
+    int found = kNoPartner;
+    double t = event_time_[i];
+    predict_pairs_in_cell(i, grid_.index(jx, jy), q.x, q.y, t, found);
+    if (found >= 0) consider(i, found, t);
   }
   schedule(i);
 }
@@ -232,7 +269,7 @@ void EventDriver::handle_crossing(int i) {
 void EventDriver::handle_interaction(int i) {
   const int partner = event_partner_[i];
   if (partner >= 0) {
-    if (count_[partner] != event_partner_count_[i]) {
+    if (f_[partner].count != event_partner_count_[i]) {
       ++counters_.stale_events;
       predict(i);
       return;
@@ -251,18 +288,19 @@ void EventDriver::handle_interaction(int i) {
 void EventDriver::collide_pair(int a, int b) {
   bring_to(a, now_);
   bring_to(b, now_);
+  Flight &fa = f_[a], &fb = f_[b];
   const Domain& dom = settings_.domain;
-  double rx = p_.x[b] - p_.x[a], ry = p_.y[b] - p_.y[a];
+  double rx = fb.x - fa.x, ry = fb.y - fa.y;
   if (dom.periodic_x()) rx -= dom.width * std::nearbyint(rx / dom.width);
   if (dom.periodic_y()) ry -= dom.height * std::nearbyint(ry / dom.height);
   const double dist = std::sqrt(rx * rx + ry * ry);
   const Vec2 n{rx / dist, ry / dist};
 
-  SphereState sa{{p_.vx[a], p_.vy[a]}, p_.omega[a], p_.radius[a], p_.mass[a], p_.inertia[a]};
-  SphereState sb{{p_.vx[b], p_.vy[b]}, p_.omega[b], p_.radius[b], p_.mass[b], p_.inertia[b]};
+  SphereState sa{{fa.vx, fa.vy}, p_.omega[a], fa.r, p_.mass[a], p_.inertia[a]};
+  SphereState sb{{fb.vx, fb.vy}, p_.omega[b], fb.r, p_.mass[b], p_.inertia[b]};
   const double cn = dot(n, sa.v - sb.v);
   CollisionParams params = settings_.particle;
-  if (settings_.remedy.makes_elastic(now_, last_collision_[a], last_collision_[b], cn)) {
+  if (settings_.remedy.makes_elastic(now_, p_.last_collision_s[a], p_.last_collision_s[b], cn)) {
     params = CollisionParams{1.0, 0.0, 0.0};
     ++counters_.collapse_remedies;
   }
@@ -271,11 +309,11 @@ void EventDriver::collide_pair(int a, int b) {
   } else {
     collide_smooth(sa, sb, n, params.e);
   }
-  p_.vx[a] = sa.v.x; p_.vy[a] = sa.v.y; p_.omega[a] = sa.omega;
-  p_.vx[b] = sb.v.x; p_.vy[b] = sb.v.y; p_.omega[b] = sb.omega;
-  ++count_[a];
-  ++count_[b];
-  last_collision_[a] = last_collision_[b] = now_;
+  fa.vx = sa.v.x; fa.vy = sa.v.y; p_.omega[a] = sa.omega;
+  fb.vx = sb.v.x; fb.vy = sb.v.y; p_.omega[b] = sb.omega;
+  ++fa.count;
+  ++fb.count;
+  p_.last_collision_s[a] = p_.last_collision_s[b] = now_;
   ++counters_.collisions_pp;
   predict_crossing(a);
   predict_crossing(b);
@@ -283,6 +321,7 @@ void EventDriver::collide_pair(int a, int b) {
 
 void EventDriver::collide_with_wall(int a, int wall) {
   bring_to(a, now_);
+  Flight& fa = f_[a];
   Vec2 n;
   switch (wall) {
     case kWallLeft: n = {-1.0, 0.0}; break;
@@ -290,10 +329,10 @@ void EventDriver::collide_with_wall(int a, int wall) {
     case kWallBottom: n = {0.0, -1.0}; break;
     default: n = {0.0, 1.0}; break;
   }
-  SphereState sa{{p_.vx[a], p_.vy[a]}, p_.omega[a], p_.radius[a], p_.mass[a], p_.inertia[a]};
+  SphereState sa{{fa.vx, fa.vy}, p_.omega[a], fa.r, p_.mass[a], p_.inertia[a]};
   const double cn = dot(n, sa.v);
   CollisionParams params = settings_.wall;
-  if (settings_.remedy.makes_elastic(now_, last_collision_[a], last_collision_[a], cn)) {
+  if (settings_.remedy.makes_elastic(now_, p_.last_collision_s[a], p_.last_collision_s[a], cn)) {
     params = CollisionParams{1.0, 0.0, 0.0};
     ++counters_.collapse_remedies;
   }
@@ -304,27 +343,33 @@ void EventDriver::collide_with_wall(int a, int wall) {
     const double vn = dot(n, sa.v);
     if (vn > 0.0) sa.v -= (1.0 + params.e) * vn * n;
   }
-  p_.vx[a] = sa.v.x; p_.vy[a] = sa.v.y; p_.omega[a] = sa.omega;
-  ++count_[a];
-  last_collision_[a] = now_;
+  fa.vx = sa.v.x; fa.vy = sa.v.y; p_.omega[a] = sa.omega;
+  ++fa.count;
+  p_.last_collision_s[a] = now_;
   ++counters_.collisions_pw;
   predict_crossing(a);
 }
 
 void EventDriver::synchronize(double t) {
-  const int n = static_cast<int>(p_.size());
-  for (int i = 0; i < n; ++i) bring_to(i, t);
+  const int n = static_cast<int>(f_.size());
+  for (int i = 0; i < n; ++i) {
+    bring_to(i, t);
+    p_.x[i] = f_[i].x;
+    p_.y[i] = f_[i].y;
+    p_.vx[i] = f_[i].vx;
+    p_.vy[i] = f_[i].vy;
+  }
   now_ = t;
 }
 
 void EventDriver::fail(const std::string& why, int particle) const {
-  const double dt = now_ - t_local_[particle];
+  const Flight& q = f_[particle];
+  const double dt = now_ - q.t;
   throw StepFailure(fmt::format(
       "at t = {:.9g} s {} near particle id {} at ({:.6g}, {:.6g}) m. This is most likely "
       "inelastic collapse: set collision.collapse_model = \"tc\" (now \"{}\") or raise "
       "collision.tc (now {:g} s); if the burst is genuine, raise engine.max_events_per_step.",
-      now_, why, p_.id[particle], p_.x[particle] + p_.vx[particle] * dt,
-      p_.y[particle] + p_.vy[particle] * dt,
+      now_, why, p_.id[particle], q.x + q.vx * dt, q.y + q.vy * dt,
       settings_.remedy.model == CollapseModel::none
           ? "none"
           : (settings_.remedy.model == CollapseModel::tc ? "tc" : "normal_speed"),

@@ -4,9 +4,10 @@
 // own clock (its position is stored at t_local), so an event touches only its partners.
 //
 // Each particle holds its earliest predicted interaction (a partner particle or a wall)
-// and, separately, its next cell crossing; a heap over particles orders the earlier of the
+// and, separately, its next cell crossing; a queue over particles orders the earlier of the
 // two. Predictions are invalidated lazily: an event remembers its partner's collision
-// counter and is recomputed when popped if the partner has collided since (DynamO).
+// counter and is recomputed when popped if the partner has collided since (DynamO). The
+// future-event list is a calendar queue, so the cost per event does not grow with N.
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -16,7 +17,7 @@
 #include "engine/collapse_remedy.hpp"
 #include "engine/collision_model.hpp"
 #include "engine/domain.hpp"
-#include "engine/event_heap.hpp"
+#include "engine/calendar_queue.hpp"
 #include "engine/particles.hpp"
 
 namespace riser {
@@ -76,7 +77,9 @@ class EventDriver {
 
   void rebuild();
   void predict(int i);                 // full prediction for i at now_
-  void predict_pairs_in_cell(int i, int cell, double xi, double yi);
+  // Earliest contact of i with the particles of one cell, improving on (best, partner).
+  void predict_pairs_in_cell(int i, int cell, double xi, double yi, double& best, int& partner);
+  void sort_by_cell();
   void predict_wall(int i, double xi, double yi);
   void predict_crossing(int i);
   void consider(int i, int partner, double time);
@@ -85,10 +88,11 @@ class EventDriver {
     return cross_time_[i] < event_time_[i] ? cross_time_[i] : event_time_[i];
   }
   void bring_to(int i, double t) {
-    const double dt = t - t_local_[i];
-    p_.x[i] += p_.vx[i] * dt;
-    p_.y[i] += p_.vy[i] * dt;
-    t_local_[i] = t;
+    Flight& q = f_[i];
+    const double dt = t - q.t;
+    q.x += q.vx * dt;
+    q.y += q.vy * dt;
+    q.t = t;
   }
   void handle_crossing(int i);
   void handle_interaction(int i);
@@ -97,18 +101,34 @@ class EventDriver {
   void synchronize(double t);
   [[noreturn]] void fail(const std::string& why, int particle) const;
 
+  // The hot state of one particle during free flight, one cache line: a prediction reads
+  // a neighbour's line and nothing else. ParticleArrays stays the state of record; it is
+  // copied in at a rebuild and written back when the particles are synchronised.
+  struct alignas(64) Flight {
+    double x, y;        // position at time t, m
+    double vx, vy;      // m/s
+    double t;           // the particle's own clock, s
+    double r;           // radius, m
+    int next, prev;     // neighbour-cell list
+    int cell;
+    std::uint32_t count;  // collisions so far (validity token for partners' predictions)
+  };
+  static_assert(sizeof(Flight) == 64);
+
+  void cell_insert(int i, int cell);
+  void cell_remove(int i);
+
   ParticleArrays& p_;
   EventDriverSettings settings_;
-  CellGrid grid_;
-  EventHeap heap_;
+  CellGrid grid_;  // geometry only; the lists live in Flight and head_
+  CalendarQueue heap_;  // future-event list (EventHeap is its reference in tests)
   EventCounters counters_;
   double now_ = 0.0;
   bool needs_rebuild_ = true;
 
-  // Per-particle event state, indexed like ParticleArrays.
-  std::vector<double> t_local_;        // time at which x, y hold
-  std::vector<std::uint32_t> count_;   // collisions so far (validity token)
-  std::vector<double> last_collision_; // time of the previous collision (TC model)
+  std::vector<Flight> f_;
+  std::vector<int> head_;  // first particle of each cell, -1 if empty
+  // Per-particle predictions, indexed like ParticleArrays.
   std::vector<double> event_time_;     // earliest predicted interaction
   std::vector<int> event_partner_;
   std::vector<std::uint32_t> event_partner_count_;

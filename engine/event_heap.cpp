@@ -4,46 +4,46 @@ namespace riser {
 
 void EventHeap::build(const std::vector<double>& keys) {
   const int n = static_cast<int>(keys.size());
-  key_ = keys;
   heap_.resize(n);
   pos_.resize(n);
-  for (int i = 0; i < n; ++i) place(i, i);
-  for (int p = n / 2 - 1; p >= 0; --p) sift_down(p);
+  for (int i = 0; i < n; ++i) place(i, {keys[i], i});
+  for (int p = (n - 2) / kArity; p >= 0 && n > 1; --p) sift_down(p, heap_[p]);
 }
 
 void EventHeap::update(int i, double key) {
-  const double old = key_[i];
-  key_[i] = key;
-  if (key < old) {
-    sift_up(pos_[i]);
+  const int pos = pos_[i];
+  const Entry e{key, i};
+  if (less(e, heap_[pos])) {
+    sift_up(pos, e);
   } else {
-    sift_down(pos_[i]);
+    sift_down(pos, e);
   }
 }
 
-void EventHeap::sift_up(int pos) {
-  const int item = heap_[pos];
+void EventHeap::sift_up(int pos, Entry e) {
   while (pos > 0) {
-    const int parent = (pos - 1) / 2;
-    if (!less(item, heap_[parent])) break;
+    const int parent = (pos - 1) / kArity;
+    if (!less(e, heap_[parent])) break;
     place(pos, heap_[parent]);
     pos = parent;
   }
-  place(pos, item);
+  place(pos, e);
 }
 
-void EventHeap::sift_down(int pos) {
+void EventHeap::sift_down(int pos, Entry e) {
   const int n = static_cast<int>(heap_.size());
-  const int item = heap_[pos];
   while (true) {
-    int child = 2 * pos + 1;
-    if (child >= n) break;
-    if (child + 1 < n && less(heap_[child + 1], heap_[child])) ++child;
-    if (!less(heap_[child], item)) break;
-    place(pos, heap_[child]);
-    pos = child;
+    const int first = kArity * pos + 1;
+    if (first >= n) break;
+    const int last = first + kArity < n ? first + kArity : n;
+    int best = first;
+    for (int c = first + 1; c < last; ++c)
+      if (less(heap_[c], heap_[best])) best = c;
+    if (!less(heap_[best], e)) break;
+    place(pos, heap_[best]);
+    pos = best;
   }
-  place(pos, item);
+  place(pos, e);
 }
 
 }  // namespace riser

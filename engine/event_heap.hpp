@@ -1,7 +1,8 @@
 #pragma once
-// An indexed binary min-heap with one entry per particle, keyed by the time of that
-// particle's next event. Lazy invalidation (DynamO) means an entry is only ever moved,
-// never searched for.
+// An indexed min-heap with one entry per particle, keyed by the time of that particle's
+// next event. Keys live inside the heap entries, so a sift compares without chasing an
+// index into another array; pos_ maps a particle to its entry. Lazy invalidation (DynamO)
+// means an entry is only ever moved, never searched for.
 #include <cstdint>
 #include <vector>
 
@@ -13,27 +14,33 @@ class EventHeap {
   void build(const std::vector<double>& keys);
   // Moves item i to its new key.
   void update(int i, double key);
-  int top() const { return heap_[0]; }
-  double top_key() const { return key_[heap_[0]]; }
-  double key(int i) const { return key_[i]; }
+  int top() const { return heap_[0].item; }
+  double top_key() const { return heap_[0].key; }
+  double key(int i) const { return heap_[pos_[i]].key; }
   bool empty() const { return heap_.empty(); }
   std::size_t size() const { return heap_.size(); }
 
  private:
-  void sift_up(int pos);
-  void sift_down(int pos);
-  bool less(int a, int b) const {
+  // Four children per node: half the depth of a binary heap, and the four keys compared at
+  // each level share one or two cache lines.
+  static constexpr int kArity = 4;
+  struct Entry {
+    double key;
+    int item;
+  };
+  static bool less(const Entry& a, const Entry& b) {
     // Ties broken by item index so the order never depends on history.
-    return key_[a] < key_[b] || (key_[a] == key_[b] && a < b);
+    return a.key < b.key || (a.key == b.key && a.item < b.item);
   }
-  void place(int pos, int item) {
-    heap_[pos] = item;
-    pos_[item] = pos;
+  void sift_up(int pos, Entry e);
+  void sift_down(int pos, Entry e);
+  void place(int pos, const Entry& e) {
+    heap_[pos] = e;
+    pos_[e.item] = pos;
   }
 
-  std::vector<int> heap_;   // heap position -> item
-  std::vector<int> pos_;    // item -> heap position
-  std::vector<double> key_; // item -> key
+  std::vector<Entry> heap_;
+  std::vector<int> pos_;  // item -> heap position
 };
 
 }  // namespace riser

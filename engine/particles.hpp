@@ -3,6 +3,7 @@
 // quantity at a time. Index i is a slot, `id` is the particle's permanent name.
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct ParticleArrays {
   std::vector<double> radius;      // m
   std::vector<double> mass;        // kg
   std::vector<double> inertia;     // kg m^2
+  // Time of the particle's previous collision, s: the TC collapse remedy's clock
+  // (MODEL.md 2). Part of the state so that it survives rebuilds, removal and restarts.
+  std::vector<double> last_collision_s;
   std::vector<std::uint64_t> id;
 
   std::size_t size() const { return x.size(); }
@@ -40,6 +44,7 @@ struct ParticleArrays {
     radius.push_back(0.5 * diameter_m);
     mass.push_back(m);
     inertia.push_back(sphere_inertia(m, diameter_m));
+    last_collision_s.push_back(-std::numeric_limits<double>::infinity());
   }
 
   // Removes slot i by moving the last slot into it (order is not preserved).
@@ -48,12 +53,25 @@ struct ParticleArrays {
       v[i] = v.back();
       v.pop_back();
     };
-    pop(x); pop(y); pop(vx); pop(vy); pop(omega); pop(radius); pop(mass); pop(inertia); pop(id);
+    for_each_array([&](auto& v) { pop(v); });
+  }
+
+  // Reorders the slots: slot k receives the particle now in slot order[k].
+  void permute(const std::vector<int>& order) {
+    for_each_array([&](auto& v) {
+      auto copy = v;
+      for (std::size_t k = 0; k < order.size(); ++k) v[k] = copy[order[k]];
+    });
   }
 
   void reserve(std::size_t n) {
-    for (auto* v : {&x, &y, &vx, &vy, &omega, &radius, &mass, &inertia}) v->reserve(n);
-    id.reserve(n);
+    for_each_array([n](auto& v) { v.reserve(n); });
+  }
+
+  template <class F>
+  void for_each_array(F&& f) {
+    for (auto* v : {&x, &y, &vx, &vy, &omega, &radius, &mass, &inertia, &last_collision_s}) f(*v);
+    f(id);
   }
 };
 

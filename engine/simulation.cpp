@@ -9,10 +9,11 @@
 namespace riser {
 
 double automatic_cell_size(double diameter_m, double area_fraction) {
-  // Occupancy per cell is (4/pi) nu (L/d)^2; aim for about one particle per cell: fewer
-  // cell crossings per collision in dilute gases, few pair tests per prediction in dense.
+  // Occupancy per cell is (4/pi) nu (L/d)^2. Larger cells mean fewer crossings but more
+  // pair tests per prediction; the balance measured at area fractions 0.05 and 0.3 lies at
+  // about 0.4 particles per cell (BM_GranularGasCellSweep, docs/performance.md).
   const double nu = std::max(area_fraction, 1e-6);
-  const double side = diameter_m * std::sqrt(std::numbers::pi / (4.0 * nu));
+  const double side = diameter_m * std::sqrt(0.4 * std::numbers::pi / (4.0 * nu));
   return std::clamp(side, diameter_m, 4.0 * diameter_m) * (1.0 + 1e-12);
 }
 

@@ -15,7 +15,7 @@
 namespace riser {
 
 // The neighbour-cell side the engine picks when the scene leaves engine.cell_size at 0:
-// about one particle per cell, never below one diameter (docs/performance.md).
+// about 0.4 particles per cell, never below one diameter (docs/performance.md).
 double automatic_cell_size(double diameter_m, double area_fraction);
 
 class Simulation {

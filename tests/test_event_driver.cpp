@@ -99,14 +99,19 @@ TEST_P(AgainstReference, SameTrajectoriesAsAllPairsCode) {
   EXPECT_EQ(c.collisions_pp + c.collisions_pw, ref_events);
   EXPECT_GT(ref_events, 20u);
   const double tol = 1e-9 * s.particles.diameter_m;
-  for (int i = 0; i < n; ++i) {
-    double dx = sim.particles().x[i] - ref.x[i], dy = sim.particles().y[i] - ref.y[i];
+  // The engine reorders slots for locality: compare particle by id.
+  const auto& q = sim.particles();
+  std::vector<int> slot(n);
+  for (int k = 0; k < n; ++k) slot[q.id[k]] = k;
+  for (int r = 0; r < n; ++r) {
+    const int i = slot[ref.id[r]];
+    double dx = q.x[i] - ref.x[r], dy = q.y[i] - ref.y[r];
     if (s.domain.periodic_x()) dx -= s.domain.width * std::nearbyint(dx / s.domain.width);
     if (s.domain.periodic_y()) dy -= s.domain.height * std::nearbyint(dy / s.domain.height);
-    EXPECT_NEAR(dx, 0.0, tol) << i;
-    EXPECT_NEAR(dy, 0.0, tol) << i;
-    EXPECT_NEAR(sim.particles().vx[i], ref.vx[i], 1e-9) << i;
-    EXPECT_NEAR(sim.particles().omega[i], ref.omega[i], 1e-5) << i;
+    EXPECT_NEAR(dx, 0.0, tol) << r;
+    EXPECT_NEAR(dy, 0.0, tol) << r;
+    EXPECT_NEAR(q.vx[i], ref.vx[r], 1e-9) << r;
+    EXPECT_NEAR(q.omega[i], ref.omega[r], 1e-5) << r;
   }
 }
 
@@ -200,8 +205,11 @@ TEST(EventDriver, NeighbourCellSizeDoesNotChangeTheResult) {
     b.step();
   }
   EXPECT_EQ(a.event_counters().collisions_pp, b.event_counters().collisions_pp);
-  for (std::size_t i = 0; i < a.particles().size(); ++i)
-    EXPECT_NEAR(a.particles().vx[i], b.particles().vx[i], 1e-9);
+  const auto& pa = a.particles();
+  const auto& pb = b.particles();
+  std::vector<std::size_t> slot_b(pb.size());
+  for (std::size_t k = 0; k < pb.size(); ++k) slot_b[pb.id[k]] = k;
+  for (std::size_t i = 0; i < pa.size(); ++i) EXPECT_NEAR(pa.vx[i], pb.vx[slot_b[pa.id[i]]], 1e-9);
 }
 
 // Three particles on a line, the outer two hitting the middle one at the same instant with

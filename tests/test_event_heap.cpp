@@ -1,8 +1,10 @@
 // The indexed heap against a linear scan on random updates (DynamO's reference-queue test).
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
+#include "engine/calendar_queue.hpp"
 #include "engine/event_heap.hpp"
 
 namespace riser {
@@ -25,6 +27,44 @@ TEST(EventHeap, TopAlwaysMatchesLinearScan) {
       // Mix of moves later (typical after an event) and earlier, with exact ties.
       keys[i] = (step % 7 == 0) ? keys[(i + 1) % n] : keys[i] + (u(rng) - 0.3);
       heap.update(i, keys[i]);
+    }
+  }
+}
+
+// The calendar queue must pop in exactly the heap's order, through the pattern the event
+// loop makes: take the top, move it later; now and then move another entry, or to never.
+TEST(CalendarQueue, PopsInTheHeapsOrder) {
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::exponential_distribution<double> wait(1.0);
+  for (int n : {1, 2, 5, 100, 5000}) {
+    std::vector<double> keys(n);
+    for (auto& k : keys) k = wait(rng);
+    keys[0] = std::numeric_limits<double>::infinity();
+    EventHeap heap;
+    CalendarQueue cal;
+    heap.build(keys);
+    cal.build(keys);
+    double now = 0.0;
+    for (int step = 0; step < 50000; ++step) {
+      ASSERT_EQ(cal.top_key(), heap.top_key()) << "n " << n << " step " << step;
+      if (!(heap.top_key() < std::numeric_limits<double>::infinity())) break;
+      ASSERT_EQ(cal.top(), heap.top()) << "n " << n << " step " << step;
+      now = heap.top_key();
+      const int i = heap.top();
+      // Rates that drift over time exercise the width re-estimate and the overflow.
+      const double scale = step < 20000 ? 1.0 : 30.0;
+      double next = now + scale * wait(rng);
+      if (step % 97 == 0) next = std::numeric_limits<double>::infinity();
+      if (step % 13 == 0) next = now;  // an event at this very instant
+      heap.update(i, next);
+      cal.update(i, next);
+      if (step % 5 == 0) {
+        const int j = static_cast<int>(rng() % n);
+        const double k = now + 3.0 * u(rng) * scale;
+        heap.update(j, k);
+        cal.update(j, k);
+      }
     }
   }
 }

@@ -1,0 +1,139 @@
+#include "engine/calendar_queue.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace riser {
+
+void CalendarQueue::build(const std::vector<double>& keys) {
+  const int n = static_cast<int>(keys.size());
+  key_ = keys;
+  next_.assign(n, -1);
+  prev_.assign(n, -1);
+  bucket_of_.assign(n, kOverflow);
+  buckets_ = std::max(16, 2 * n);
+  head_.assign(buckets_, -1);
+  overflow_head_ = -1;
+  count_in_year_ = 0;
+  current_ = 0;
+  min_item_ = -1;
+  min_valid_ = false;
+  for (int i = n - 1; i >= 0; --i) link(i, kOverflow);
+  // Width from the density of the earliest keys: about two entries per bucket there.
+  std::vector<double> finite;
+  finite.reserve(n);
+  for (double k : keys)
+    if (k < kInfinity) finite.push_back(k);
+  if (finite.empty()) {
+    year_start_ = 0.0;
+    width_ = 1.0;
+    return;
+  }
+  const std::size_t q = std::min(finite.size() - 1, std::max<std::size_t>(8, finite.size() / 10));
+  std::nth_element(finite.begin(), finite.begin() + q, finite.end());
+  const double start = *std::min_element(finite.begin(), finite.begin() + q + 1);
+  const double span = finite[q] - start;
+  double width = q > 0 && span > 0.0 ? 2.0 * span / static_cast<double>(q) : 1.0;
+  if (!std::isfinite(width) || width <= 0.0) width = 1.0;
+  start_year(start, width);
+}
+
+int CalendarQueue::bucket_for(double key) const {
+  const double offset = (key - year_start_) / width_;
+  if (!(offset < static_cast<double>(buckets_))) return kOverflow;
+  // A key before the current bucket (round-off before "now") joins the current bucket;
+  // every key in a later bucket is larger, so the order is kept.
+  return offset < static_cast<double>(current_) ? current_ : static_cast<int>(offset);
+}
+
+void CalendarQueue::link(int i, int bucket) {
+  int& head = bucket == kOverflow ? overflow_head_ : head_[bucket];
+  next_[i] = head;
+  prev_[i] = -1;
+  if (head >= 0) prev_[head] = i;
+  head = i;
+  bucket_of_[i] = bucket;
+  if (bucket != kOverflow) ++count_in_year_;
+}
+
+void CalendarQueue::unlink(int i) {
+  const int b = bucket_of_[i];
+  if (prev_[i] >= 0) {
+    next_[prev_[i]] = next_[i];
+  } else {
+    (b == kOverflow ? overflow_head_ : head_[b]) = next_[i];
+  }
+  if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
+  if (b != kOverflow) --count_in_year_;
+}
+
+void CalendarQueue::update(int i, double key) {
+  const bool was_min = i == min_item_;
+  if (was_min) ++pops_this_year_;  // the driver moves the top once it has handled it
+  unlink(i);
+  key_[i] = key;
+  const int b = bucket_for(key);
+  link(i, b);
+  if (was_min) {
+    min_valid_ = false;
+  } else if (min_valid_ && b == current_ && (min_item_ < 0 || less(i, min_item_))) {
+    min_item_ = i;
+  }
+}
+
+void CalendarQueue::rescan_current() {
+  min_item_ = -1;
+  for (int j = head_[current_]; j >= 0; j = next_[j])
+    if (min_item_ < 0 || less(j, min_item_)) min_item_ = j;
+  min_valid_ = true;
+}
+
+void CalendarQueue::settle() {
+  while (true) {
+    if (!min_valid_) rescan_current();
+    if (min_item_ >= 0) return;
+    if (count_in_year_ > 0) {  // a later bucket of this year holds the minimum
+      do ++current_; while (head_[current_] < 0);
+      min_valid_ = false;
+      continue;
+    }
+    // This year is empty: the next starts at the earliest overflow key, with a width from
+    // the rate observed this year.
+    double earliest = kInfinity;
+    for (int j = overflow_head_; j >= 0; j = next_[j]) earliest = std::min(earliest, key_[j]);
+    if (!(earliest < kInfinity)) return;  // only "never" keys: top_key() is infinite
+    double width = width_;
+    if (pops_this_year_ > 0) width = 2.0 * width_ * buckets_ / static_cast<double>(pops_this_year_);
+    start_year(earliest, width);
+  }
+}
+
+void CalendarQueue::move_all_to_overflow() {
+  for (int b = 0; b < buckets_; ++b) {
+    while (head_[b] >= 0) {
+      const int j = head_[b];
+      unlink(j);
+      link(j, kOverflow);
+    }
+  }
+}
+
+void CalendarQueue::start_year(double year_start, double width) {
+  move_all_to_overflow();
+  year_start_ = year_start;
+  width_ = width;
+  current_ = 0;
+  pops_this_year_ = 0;
+  for (int j = overflow_head_; j >= 0;) {
+    const int after = next_[j];
+    const int b = bucket_for(key_[j]);
+    if (b != kOverflow) {
+      unlink(j);
+      link(j, b);
+    }
+    j = after;
+  }
+  min_valid_ = false;
+}
+
+}  // namespace riser

@@ -1,0 +1,60 @@
+#pragma once
+// A calendar queue (Brown 1988) over particles, one entry each, keyed by the time of the
+// particle's next event: O(1) moves where a heap pays O(log N), and the cost per event does
+// not grow with N. Time is cut into buckets of width w_; a "year" of B buckets covers the
+// near future and later keys wait in an overflow list until their year comes. The width is
+// re-estimated every year from the observed event rate (about two entries per bucket).
+//
+// It pops in exactly the order of EventHeap, ties broken by item index, so the two are
+// interchangeable and the heap serves as its reference in the tests.
+#include <cstdint>
+#include <vector>
+
+namespace riser {
+
+class CalendarQueue {
+ public:
+  void build(const std::vector<double>& keys);
+  void update(int i, double key);
+  int top() {
+    settle();
+    return min_item_;
+  }
+  double top_key() {
+    settle();
+    return min_item_ >= 0 ? key_[min_item_] : kInfinity;
+  }
+  double key(int i) const { return key_[i]; }
+  std::size_t size() const { return key_.size(); }
+
+ private:
+  static constexpr double kInfinity = __builtin_huge_val();
+  static constexpr int kOverflow = -1;
+
+  bool less(int a, int b) const {
+    return key_[a] < key_[b] || (key_[a] == key_[b] && a < b);
+  }
+  int bucket_for(double key) const;  // kOverflow beyond the current year
+  void link(int i, int bucket);
+  void unlink(int i);
+  void rescan_current();
+  // Moves to the first non-empty bucket and caches its minimum.
+  void settle();
+  void start_year(double year_start, double width);
+  void move_all_to_overflow();
+
+  std::vector<double> key_;
+  std::vector<int> next_, prev_, bucket_of_;
+  std::vector<int> head_;       // per bucket
+  int overflow_head_ = -1;
+  int buckets_ = 1;
+  double width_ = 1.0;
+  double year_start_ = 0.0;     // time at the start of bucket 0 of this year
+  int current_ = 0;             // bucket holding the earliest keys
+  int min_item_ = -1;           // cached minimum of the current bucket
+  bool min_valid_ = false;
+  std::uint64_t pops_this_year_ = 0;
+  int count_in_year_ = 0;       // entries in buckets (not overflow)
+};
+
+}  // namespace riser
