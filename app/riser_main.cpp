@@ -82,8 +82,16 @@ int run(const RunOptions& o) {
   if (status == kExitInterrupted)
     fmt::print(stderr, "\nriser: interrupted at t = {:g} s; outputs so far are in {}\n", sim.time(),
                out.string());
-  if (!o.quiet && status == 0)
+  if (!o.quiet && status == 0) {
     fmt::print(stderr, "riser: done in {:.2f} s wall; outputs in {}\n", wall, out.string());
+    const auto& c = sim.event_counters();
+    fmt::print(stderr, "riser: {} particle and {} wall collisions, {} made elastic by the collapse remedy\n",
+               c.collisions_pp, c.collisions_pw, c.collapse_remedies);
+    const auto& prof = sim.profile();
+    for (std::size_t i = 0; i < prof.names().size(); ++i)
+      fmt::print(stderr, "riser:   stage {:<16} {:9.3f} s  {:5.1f}%\n", prof.names()[i], prof.seconds()[i],
+                 100.0 * prof.seconds()[i] / std::max(prof.total(), 1e-300));
+  }
   return status;
 }
 

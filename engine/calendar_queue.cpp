@@ -7,10 +7,8 @@ namespace riser {
 
 void CalendarQueue::build(const std::vector<double>& keys) {
   const int n = static_cast<int>(keys.size());
-  key_ = keys;
-  next_.assign(n, -1);
-  prev_.assign(n, -1);
-  bucket_of_.assign(n, kOverflow);
+  node_.resize(n);
+  for (int i = 0; i < n; ++i) node_[i] = {keys[i], -1, -1, kOverflow};
   buckets_ = std::max(16, 2 * n);
   head_.assign(buckets_, -1);
   overflow_head_ = -1;
@@ -48,22 +46,22 @@ int CalendarQueue::bucket_for(double key) const {
 
 void CalendarQueue::link(int i, int bucket) {
   int& head = bucket == kOverflow ? overflow_head_ : head_[bucket];
-  next_[i] = head;
-  prev_[i] = -1;
-  if (head >= 0) prev_[head] = i;
+  node_[i].next = head;
+  node_[i].prev = -1;
+  if (head >= 0) node_[head].prev = i;
   head = i;
-  bucket_of_[i] = bucket;
+  node_[i].bucket = bucket;
   if (bucket != kOverflow) ++count_in_year_;
 }
 
 void CalendarQueue::unlink(int i) {
-  const int b = bucket_of_[i];
-  if (prev_[i] >= 0) {
-    next_[prev_[i]] = next_[i];
+  const int b = node_[i].bucket;
+  if (node_[i].prev >= 0) {
+    node_[node_[i].prev].next = node_[i].next;
   } else {
-    (b == kOverflow ? overflow_head_ : head_[b]) = next_[i];
+    (b == kOverflow ? overflow_head_ : head_[b]) = node_[i].next;
   }
-  if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
+  if (node_[i].next >= 0) node_[node_[i].next].prev = node_[i].prev;
   if (b != kOverflow) --count_in_year_;
 }
 
@@ -71,7 +69,7 @@ void CalendarQueue::update(int i, double key) {
   const bool was_min = i == min_item_;
   if (was_min) ++pops_this_year_;  // the driver moves the top once it has handled it
   unlink(i);
-  key_[i] = key;
+  node_[i].key = key;
   const int b = bucket_for(key);
   link(i, b);
   if (was_min) {
@@ -83,7 +81,7 @@ void CalendarQueue::update(int i, double key) {
 
 void CalendarQueue::rescan_current() {
   min_item_ = -1;
-  for (int j = head_[current_]; j >= 0; j = next_[j])
+  for (int j = head_[current_]; j >= 0; j = node_[j].next)
     if (min_item_ < 0 || less(j, min_item_)) min_item_ = j;
   min_valid_ = true;
 }
@@ -100,7 +98,7 @@ void CalendarQueue::settle() {
     // This year is empty: the next starts at the earliest overflow key, with a width from
     // the rate observed this year.
     double earliest = kInfinity;
-    for (int j = overflow_head_; j >= 0; j = next_[j]) earliest = std::min(earliest, key_[j]);
+    for (int j = overflow_head_; j >= 0; j = node_[j].next) earliest = std::min(earliest, node_[j].key);
     if (!(earliest < kInfinity)) return;  // only "never" keys: top_key() is infinite
     double width = width_;
     if (pops_this_year_ > 0) width = 2.0 * width_ * buckets_ / static_cast<double>(pops_this_year_);
@@ -125,8 +123,8 @@ void CalendarQueue::start_year(double year_start, double width) {
   current_ = 0;
   pops_this_year_ = 0;
   for (int j = overflow_head_; j >= 0;) {
-    const int after = next_[j];
-    const int b = bucket_for(key_[j]);
+    const int after = node_[j].next;
+    const int b = bucket_for(node_[j].key);
     if (b != kOverflow) {
       unlink(j);
       link(j, b);

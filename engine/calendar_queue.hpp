@@ -22,17 +22,17 @@ class CalendarQueue {
   }
   double top_key() {
     settle();
-    return min_item_ >= 0 ? key_[min_item_] : kInfinity;
+    return min_item_ >= 0 ? node_[min_item_].key : kInfinity;
   }
-  double key(int i) const { return key_[i]; }
-  std::size_t size() const { return key_.size(); }
+  double key(int i) const { return node_[i].key; }
+  std::size_t size() const { return node_.size(); }
 
  private:
   static constexpr double kInfinity = __builtin_huge_val();
   static constexpr int kOverflow = -1;
 
   bool less(int a, int b) const {
-    return key_[a] < key_[b] || (key_[a] == key_[b] && a < b);
+    return node_[a].key < node_[b].key || (node_[a].key == node_[b].key && a < b);
   }
   int bucket_for(double key) const;  // kOverflow beyond the current year
   void link(int i, int bucket);
@@ -43,8 +43,12 @@ class CalendarQueue {
   void start_year(double year_start, double width);
   void move_all_to_overflow();
 
-  std::vector<double> key_;
-  std::vector<int> next_, prev_, bucket_of_;
+  // One node per item: a move touches one cache line for the item itself.
+  struct Node {
+    double key;
+    int next, prev, bucket;
+  };
+  std::vector<Node> node_;
   std::vector<int> head_;       // per bucket
   int overflow_head_ = -1;
   int buckets_ = 1;

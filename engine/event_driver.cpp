@@ -65,11 +65,7 @@ void EventDriver::rebuild() {
     f_[i] = Flight{p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], now_, p_.radius[i], -1, -1, -1, 0};
     cell_insert(i, grid_.index(grid_.column_of(p_.x[i]), grid_.row_of(p_.y[i])));
   }
-  event_time_.assign(n, kNever);
-  event_partner_.assign(n, kNoPartner);
-  event_partner_count_.assign(n, 0);
-  cross_time_.assign(n, kNever);
-  cross_dir_.assign(n, 0);
+  pred_.assign(n, Prediction{kNever, kNever, kNoPartner, 0, 0});
 
   auto pair = [&](int i, int j) {
     const Flight &a = f_[i], &b = f_[j];
@@ -107,10 +103,11 @@ void EventDriver::rebuild() {
 }
 
 void EventDriver::consider(int i, int partner, double time) {
-  if (time < event_time_[i]) {
-    event_time_[i] = time;
-    event_partner_[i] = partner;
-    event_partner_count_[i] = partner >= 0 ? f_[partner].count : 0;
+  Prediction& q = pred_[i];
+  if (time < q.event_time) {
+    q.event_time = time;
+    q.partner = partner;
+    q.partner_count = partner >= 0 ? f_[partner].count : 0;
   }
 }
 
@@ -123,9 +120,9 @@ void EventDriver::predict(int i) {
   int partner = kNoPartner;
   grid_.for_each_neighbour_cell(
       q.cell, [&](int cell) { predict_pairs_in_cell(i, cell, xi, yi, best, partner); });
-  event_time_[i] = best;
-  event_partner_[i] = partner;
-  event_partner_count_[i] = partner >= 0 ? f_[partner].count : 0;
+  pred_[i].event_time = best;
+  pred_[i].partner = partner;
+  pred_[i].partner_count = partner >= 0 ? f_[partner].count : 0;
   predict_wall(i, xi, yi);
   schedule(i);
 }
@@ -173,7 +170,7 @@ void EventDriver::predict_crossing(int i) {
   const Flight& q = f_[i];
   const int ix = grid_.column(q.cell), iy = grid_.row(q.cell);
   double tx = kNever, ty = kNever;
-  std::int8_t dx = 0, dy = 2;
+  std::int32_t dx = 0, dy = 2;
   if (q.vx > 0.0 && grid_.shifted_column(ix, 1) >= 0) {
     tx = ((ix + 1) * grid_.cell_width() - q.x) / q.vx;
   } else if (q.vx < 0.0 && grid_.shifted_column(ix, -1) >= 0) {
@@ -187,9 +184,9 @@ void EventDriver::predict_crossing(int i) {
     dy = 3;
   }
   const double t = std::min(tx, ty);
-  cross_dir_[i] = tx <= ty ? dx : dy;
+  pred_[i].cross_dir = tx <= ty ? dx : dy;
   // Round-off can put a centre a hair outside its cell: cross at once, never in the past.
-  cross_time_[i] = t < kNever ? q.t + std::max(t, 0.0) : kNever;
+  pred_[i].cross_time = t < kNever ? q.t + std::max(t, 0.0) : kNever;
 }
 
 void EventDriver::advance_to(double t_end) {
@@ -208,7 +205,7 @@ void EventDriver::advance_to(double t_end) {
              i);
       if (same_instant > stall_cap)
         fail(fmt::format("{} events in a row happened at one instant", same_instant), i);
-      if (cross_time_[i] <= event_time_[i]) {
+      if (pred_[i].cross_time <= pred_[i].event_time) {
         handle_crossing(i);
       } else {
         handle_interaction(i);
@@ -221,10 +218,10 @@ void EventDriver::advance_to(double t_end) {
 void EventDriver::handle_crossing(int i) {
   ++counters_.cell_crossings;
   const Domain& dom = settings_.domain;
-  bring_to(i, cross_time_[i]);
+  bring_to(i, pred_[i].cross_time);
   Flight& q = f_[i];
   int ix = grid_.column(q.cell), iy = grid_.row(q.cell);
-  const int dir = cross_dir_[i];
+  const int dir = pred_[i].cross_dir;
   // The new cell follows from the crossing direction, not from the (rounded) position.
   if (dir == 0) {
     if (ix == grid_.nx() - 1) q.x -= dom.width;
@@ -243,8 +240,8 @@ void EventDriver::handle_crossing(int i) {
   cell_insert(i, grid_.index(ix, iy));
   predict_crossing(i);
 
-  const int partner = event_partner_[i];
-  if (partner >= 0 && f_[partner].count != event_partner_count_[i]) {
+  const int partner = pred_[i].partner;
+  if (partner >= 0 && f_[partner].count != pred_[i].partner_count) {
     ++counters_.stale_events;
     predict(i);
     return;
@@ -259,7 +256,7 @@ void EventDriver::handle_crossing(int i) {
     if (dir == 3) { jy = grid_.shifted_row(iy, -1); jx = grid_.shifted_column(ix, k); }
     if (jx < 0 || jy < 0) continue;
     int found = kNoPartner;
-    double t = event_time_[i];
+    double t = pred_[i].event_time;
     predict_pairs_in_cell(i, grid_.index(jx, jy), q.x, q.y, t, found);
     if (found >= 0) consider(i, found, t);
   }
@@ -267,9 +264,9 @@ void EventDriver::handle_crossing(int i) {
 }
 
 void EventDriver::handle_interaction(int i) {
-  const int partner = event_partner_[i];
+  const int partner = pred_[i].partner;
   if (partner >= 0) {
-    if (f_[partner].count != event_partner_count_[i]) {
+    if (f_[partner].count != pred_[i].partner_count) {
       ++counters_.stale_events;
       predict(i);
       return;

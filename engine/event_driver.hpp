@@ -85,7 +85,8 @@ class EventDriver {
   void consider(int i, int partner, double time);
   void schedule(int i) { heap_.update(i, next_time(i)); }
   double next_time(int i) const {
-    return cross_time_[i] < event_time_[i] ? cross_time_[i] : event_time_[i];
+    const Prediction& q = pred_[i];
+    return q.cross_time < q.event_time ? q.cross_time : q.event_time;
   }
   void bring_to(int i, double t) {
     Flight& q = f_[i];
@@ -128,12 +129,16 @@ class EventDriver {
 
   std::vector<Flight> f_;
   std::vector<int> head_;  // first particle of each cell, -1 if empty
-  // Per-particle predictions, indexed like ParticleArrays.
-  std::vector<double> event_time_;     // earliest predicted interaction
-  std::vector<int> event_partner_;
-  std::vector<std::uint32_t> event_partner_count_;
-  std::vector<double> cross_time_;     // next cell crossing
-  std::vector<std::int8_t> cross_dir_; // 0:+x 1:-x 2:+y 3:-y
+  // What each particle expects next, indexed like ParticleArrays, together in one place
+  // because an event reads all of it.
+  struct Prediction {
+    double event_time;          // earliest predicted interaction, s
+    double cross_time;          // next cell crossing, s
+    int partner;                // particle slot, a wall code, or kNoPartner
+    std::uint32_t partner_count;  // the partner's collision count when predicted
+    std::int32_t cross_dir;     // 0:+x 1:-x 2:+y 3:-y
+  };
+  std::vector<Prediction> pred_;
 };
 
 }  // namespace riser
