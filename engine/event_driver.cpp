@@ -111,44 +111,65 @@ void EventDriver::consider(int i, int partner, double time) {
   }
 }
 
+EventDriver::CellRef EventDriver::neighbour(int ix, int iy, int dx, int dy) const {
+  const Domain& dom = settings_.domain;
+  const int jx = grid_.shifted_column(ix, dx), jy = grid_.shifted_row(iy, dy);
+  if (jx < 0 || jy < 0) return {-1, 0.0, 0.0};
+  // A wrapped neighbour lies one period away: shift i by that period instead of testing
+  // every pair for its minimum image.
+  const double sx = jx - ix == dx ? 0.0 : (dx > 0 ? -dom.width : dom.width);
+  const double sy = jy - iy == dy ? 0.0 : (dy > 0 ? -dom.height : dom.height);
+  return {grid_.index(jx, jy), sx, sy};
+}
+
 void EventDriver::predict(int i) {
   const Flight& q = f_[i];
   const double dt = now_ - q.t;
   const double xi = q.x + q.vx * dt;
   const double yi = q.y + q.vy * dt;
+  const int ix = grid_.column(q.cell), iy = grid_.row(q.cell);
+  CellRef cells[9];
+  int count = 0;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const CellRef c = neighbour(ix, iy, dx, dy);
+      if (c.cell >= 0 && head_[c.cell] >= 0) cells[count++] = c;
+    }
+  }
   double best = kNever;
   int partner = kNoPartner;
-  grid_.for_each_neighbour_cell(
-      q.cell, [&](int cell) { predict_pairs_in_cell(i, cell, xi, yi, best, partner); });
-  pred_[i].event_time = best;
-  pred_[i].partner = partner;
-  pred_[i].partner_count = partner >= 0 ? f_[partner].count : 0;
+  scan_cells(i, cells, count, xi, yi, best, partner);
+  Prediction& pr = pred_[i];
+  pr.event_time = best;
+  pr.partner = partner;
+  pr.partner_count = partner >= 0 ? f_[partner].count : 0;
   predict_wall(i, xi, yi);
   schedule(i);
 }
 
-void EventDriver::predict_pairs_in_cell(int i, int cell, double xi, double yi, double& best,
-                                        int& partner) {
-  const Domain& dom = settings_.domain;
-  const double w = dom.width, h = dom.height;
-  const bool px = dom.periodic_x(), py = dom.periodic_y();
+void EventDriver::scan_cells(int i, const CellRef* cells, int count, double xi, double yi,
+                             double& best, int& partner) const {
   const Flight* f = f_.data();
   const double vxi = f[i].vx, vyi = f[i].vy, ri = f[i].r, now = now_;
-  for (int j = head_[cell]; j >= 0; j = f[j].next) {
-    if (j == i) continue;
-    const Flight& q = f[j];
-    const double dtj = now - q.t;
-    double rx = xi - (q.x + q.vx * dtj);
-    double ry = yi - (q.y + q.vy * dtj);
-    // Minimum image: both centres lie inside their cells, so one shift suffices.
-    if (px) rx += rx > 0.5 * w ? -w : (rx < -0.5 * w ? w : 0.0);
-    if (py) ry += ry > 0.5 * h ? -h : (ry < -0.5 * h ? h : 0.0);
-    const double t = now + pair_contact_time(rx, ry, vxi - q.vx, vyi - q.vy, ri + q.r);
-    if (t < best) {
-      best = t;
-      partner = j;
+  double t_best = best;
+  int p_best = partner;
+  for (int k = 0; k < count; ++k) {
+    const double xs = xi + cells[k].shift_x, ys = yi + cells[k].shift_y;
+    for (int j = head_[cells[k].cell]; j >= 0; j = f[j].next) {
+      const Flight& q = f[j];
+      const double dtj = now - q.t;
+      const double rx = xs - (q.x + q.vx * dtj);
+      const double ry = ys - (q.y + q.vy * dtj);
+      const double t = now + pair_contact_time(rx, ry, vxi - q.vx, vyi - q.vy, ri + q.r);
+      // j == i gives r = 0, v = 0: no contact, so it needs no test of its own.
+      if (t < t_best) {
+        t_best = t;
+        p_best = j;
+      }
     }
   }
+  best = t_best;
+  partner = p_best;
 }
 
 void EventDriver::predict_wall(int i, double xi, double yi) {
@@ -248,18 +269,19 @@ void EventDriver::handle_crossing(int i) {
   }
   // The held prediction is still exact; only the strip of cells that just came into the
   // neighbourhood can hold an earlier partner.
+  CellRef strip[3];
+  int count = 0;
   for (int k = -1; k <= 1; ++k) {
-    int jx = ix, jy = iy;
-    if (dir == 0) { jx = grid_.shifted_column(ix, 1); jy = grid_.shifted_row(iy, k); }
-    if (dir == 1) { jx = grid_.shifted_column(ix, -1); jy = grid_.shifted_row(iy, k); }
-    if (dir == 2) { jy = grid_.shifted_row(iy, 1); jx = grid_.shifted_column(ix, k); }
-    if (dir == 3) { jy = grid_.shifted_row(iy, -1); jx = grid_.shifted_column(ix, k); }
-    if (jx < 0 || jy < 0) continue;
-    int found = kNoPartner;
-    double t = pred_[i].event_time;
-    predict_pairs_in_cell(i, grid_.index(jx, jy), q.x, q.y, t, found);
-    if (found >= 0) consider(i, found, t);
+    const CellRef c = dir == 0   ? neighbour(ix, iy, 1, k)
+                      : dir == 1 ? neighbour(ix, iy, -1, k)
+                      : dir == 2 ? neighbour(ix, iy, k, 1)
+                                 : neighbour(ix, iy, k, -1);
+    if (c.cell >= 0 && head_[c.cell] >= 0) strip[count++] = c;
   }
+  int found = kNoPartner;
+  double t = pred_[i].event_time;
+  scan_cells(i, strip, count, q.x, q.y, t, found);
+  if (found >= 0) consider(i, found, t);
   schedule(i);
 }
 

@@ -77,8 +77,17 @@ class EventDriver {
 
   void rebuild();
   void predict(int i);                 // full prediction for i at now_
-  // Earliest contact of i with the particles of one cell, improving on (best, partner).
-  void predict_pairs_in_cell(int i, int cell, double xi, double yi, double& best, int& partner);
+  // A neighbour cell and the periodic image shift that brings its particles next to i.
+  struct CellRef {
+    int cell;
+    double shift_x, shift_y;
+  };
+  // The cell at column/row offset (dx, dy) from (ix, iy); cell -1 when off the grid.
+  CellRef neighbour(int ix, int iy, int dx, int dy) const;
+  // Earliest contact of i (at xi, yi now) with the particles of the given cells,
+  // improving on (best, partner).
+  void scan_cells(int i, const CellRef* cells, int count, double xi, double yi, double& best,
+                  int& partner) const;
   void sort_by_cell();
   void predict_wall(int i, double xi, double yi);
   void predict_crossing(int i);
