@@ -13,26 +13,47 @@ namespace riser {
 EventDriver::EventDriver(ParticleArrays& particles, EventDriverSettings settings)
     : p_(particles), settings_(std::move(settings)) {
   grid_.configure(settings_.domain, settings_.cell_size_m);
+  // Flight keeps columns and rows in 16 bits; enlarge the cells if the grid is wider.
+  while (grid_.nx() > 32767 || grid_.ny() > 32767) {
+    settings_.cell_size_m *= 2.0;
+    grid_.configure(settings_.domain, settings_.cell_size_m);
+  }
+  build_neighbour_tables();
+}
+
+void EventDriver::build_neighbour_tables() {
+  const Domain& dom = settings_.domain;
+  column_nb_.resize(3 * grid_.nx());
+  row_nb_.resize(3 * grid_.ny());
+  for (int d = -1; d <= 1; ++d) {
+    for (int ix = 0; ix < grid_.nx(); ++ix) {
+      const int jx = grid_.shifted_column(ix, d);
+      // A wrapped neighbour lies one period away: shifting i by that period replaces a
+      // minimum-image test on every pair.
+      const double shift = jx - ix == d ? 0.0 : (d > 0 ? -dom.width : dom.width);
+      column_nb_[3 * ix + d + 1] = {jx, shift};
+    }
+    for (int iy = 0; iy < grid_.ny(); ++iy) {
+      const int jy = grid_.shifted_row(iy, d);
+      const double shift = jy - iy == d ? 0.0 : (d > 0 ? -dom.height : dom.height);
+      row_nb_[3 * iy + d + 1] = {jy < 0 ? -1 : jy * grid_.nx(), shift};
+    }
+  }
 }
 
 void EventDriver::cell_insert(int i, int cell) {
   Flight& q = f_[i];
-  const int h = head_[cell];
-  q.next = h;
-  q.prev = -1;
-  if (h >= 0) f_[h].prev = i;
+  q.next = head_[cell];
   head_[cell] = i;
   q.cell = cell;
+  q.ix = static_cast<std::int16_t>(grid_.column(cell));
+  q.iy = static_cast<std::int16_t>(grid_.row(cell));
 }
 
 void EventDriver::cell_remove(int i) {
-  const Flight& q = f_[i];
-  if (q.prev >= 0) {
-    f_[q.prev].next = q.next;
-  } else {
-    head_[q.cell] = q.next;
-  }
-  if (q.next >= 0) f_[q.next].prev = q.prev;
+  int* link = &head_[f_[i].cell];
+  while (*link != i) link = &f_[*link].next;
+  *link = f_[i].next;
 }
 
 void EventDriver::sort_by_cell() {
@@ -62,7 +83,7 @@ void EventDriver::rebuild() {
   head_.assign(grid_.cell_count(), -1);
   // Inserted in reverse so that each cell's list runs in slot order.
   for (int i = n - 1; i >= 0; --i) {
-    f_[i] = Flight{p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], now_, p_.radius[i], -1, -1, -1, 0};
+    f_[i] = Flight{p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], now_, p_.radius[i], -1, -1, 0, 0, 0};
     cell_insert(i, grid_.index(grid_.column_of(p_.x[i]), grid_.row_of(p_.y[i])));
   }
   pred_.assign(n, Prediction{kNever, kNever, kNoPartner, 0, 0});
@@ -112,14 +133,25 @@ void EventDriver::consider(int i, int partner, double time) {
 }
 
 EventDriver::CellRef EventDriver::neighbour(int ix, int iy, int dx, int dy) const {
-  const Domain& dom = settings_.domain;
-  const int jx = grid_.shifted_column(ix, dx), jy = grid_.shifted_row(iy, dy);
-  if (jx < 0 || jy < 0) return {-1, 0.0, 0.0};
-  // A wrapped neighbour lies one period away: shift i by that period instead of testing
-  // every pair for its minimum image.
-  const double sx = jx - ix == dx ? 0.0 : (dx > 0 ? -dom.width : dom.width);
-  const double sy = jy - iy == dy ? 0.0 : (dy > 0 ? -dom.height : dom.height);
-  return {grid_.index(jx, jy), sx, sy};
+  const Axis& c = column_nb_[3 * ix + dx + 1];
+  const Axis& r = row_nb_[3 * iy + dy + 1];
+  if (c.index < 0 || r.index < 0) return {-1, 0.0, 0.0};
+  return {r.index + c.index, c.shift, r.shift};
+}
+
+int EventDriver::occupied_block(int ix, int iy, CellRef* out) const {
+  const Axis* cols = &column_nb_[3 * ix];
+  const Axis* rows = &row_nb_[3 * iy];
+  int count = 0;
+  for (int r = 0; r < 3; ++r) {
+    if (rows[r].index < 0) continue;
+    for (int c = 0; c < 3; ++c) {
+      if (cols[c].index < 0) continue;
+      const int cell = rows[r].index + cols[c].index;
+      if (head_[cell] >= 0) out[count++] = {cell, cols[c].shift, rows[r].shift};
+    }
+  }
+  return count;
 }
 
 void EventDriver::predict(int i) {
@@ -127,15 +159,8 @@ void EventDriver::predict(int i) {
   const double dt = now_ - q.t;
   const double xi = q.x + q.vx * dt;
   const double yi = q.y + q.vy * dt;
-  const int ix = grid_.column(q.cell), iy = grid_.row(q.cell);
   CellRef cells[9];
-  int count = 0;
-  for (int dy = -1; dy <= 1; ++dy) {
-    for (int dx = -1; dx <= 1; ++dx) {
-      const CellRef c = neighbour(ix, iy, dx, dy);
-      if (c.cell >= 0 && head_[c.cell] >= 0) cells[count++] = c;
-    }
-  }
+  const int count = occupied_block(q.ix, q.iy, cells);
   double best = kNever;
   int partner = kNoPartner;
   scan_cells(i, cells, count, xi, yi, best, partner);
@@ -189,7 +214,7 @@ void EventDriver::predict_crossing(int i) {
   // Border cells on non-periodic sides extend without limit, so a particle beyond an
   // outflow stays in the last row until it is removed at the end of the step.
   const Flight& q = f_[i];
-  const int ix = grid_.column(q.cell), iy = grid_.row(q.cell);
+  const int ix = q.ix, iy = q.iy;
   double tx = kNever, ty = kNever;
   std::int32_t dx = 0, dy = 2;
   if (q.vx > 0.0 && grid_.shifted_column(ix, 1) >= 0) {
@@ -241,7 +266,7 @@ void EventDriver::handle_crossing(int i) {
   const Domain& dom = settings_.domain;
   bring_to(i, pred_[i].cross_time);
   Flight& q = f_[i];
-  int ix = grid_.column(q.cell), iy = grid_.row(q.cell);
+  int ix = q.ix, iy = q.iy;
   const int dir = pred_[i].cross_dir;
   // The new cell follows from the crossing direction, not from the (rounded) position.
   if (dir == 0) {

@@ -84,6 +84,8 @@ class EventDriver {
   };
   // The cell at column/row offset (dx, dy) from (ix, iy); cell -1 when off the grid.
   CellRef neighbour(int ix, int iy, int dx, int dy) const;
+  // The occupied cells of the 3 x 3 block around (ix, iy); returns how many.
+  int occupied_block(int ix, int iy, CellRef* out) const;
   // Earliest contact of i (at xi, yi now) with the particles of the given cells,
   // improving on (best, partner).
   void scan_cells(int i, const CellRef* cells, int count, double xi, double yi, double& best,
@@ -119,8 +121,9 @@ class EventDriver {
     double vx, vy;      // m/s
     double t;           // the particle's own clock, s
     double r;           // radius, m
-    int next, prev;     // neighbour-cell list
+    int next;           // neighbour-cell list (singly linked: lists hold ~0.4 particles)
     int cell;
+    std::int16_t ix, iy;  // the cell's column and row, kept to avoid a division
     std::uint32_t count;  // collisions so far (validity token for partners' predictions)
   };
   static_assert(sizeof(Flight) == 64);
@@ -138,6 +141,14 @@ class EventDriver {
 
   std::vector<Flight> f_;
   std::vector<int> head_;  // first particle of each cell, -1 if empty
+  // For each column (row) and offset -1, 0, +1: the neighbour column (row, as the index
+  // of its first cell), -1 off the grid, and the periodic image shift.
+  struct Axis {
+    int index;
+    double shift;
+  };
+  std::vector<Axis> column_nb_, row_nb_;
+  void build_neighbour_tables();
   // What each particle expects next, indexed like ParticleArrays, together in one place
   // because an event reads all of it.
   struct Prediction {
