@@ -22,3 +22,8 @@ target_compile_definitions(cli_tests PRIVATE RISER_CLI="$<TARGET_FILE:riser>"
                                              RISER_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
 add_dependencies(cli_tests riser)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+
+# The long physics validations: `make test-long` (ctest -L long); `make test` leaves them out.
+add_executable(long_validations long_validations.cpp)
+target_link_libraries(long_validations PRIVATE riser_engine riser_options GTest::gtest_main)
+gtest_discover_tests(long_validations DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 1200)
