@@ -9,6 +9,7 @@ add_library(riser_engine STATIC
   domain.cpp
   event_driver.cpp
   event_heap.cpp
+  gas_solver.cpp
   placement.cpp
   run_recorder.cpp
   scene_loader.cpp
@@ -16,5 +17,5 @@ add_library(riser_engine STATIC
 )
 target_include_directories(riser_engine PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(riser_engine
-  PUBLIC fmt::fmt
+  PUBLIC fmt::fmt Eigen3::Eigen
   PRIVATE riser_options tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)

@@ -1,0 +1,414 @@
+#include "engine/gas_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
+
+namespace riser {
+namespace {
+
+constexpr int kLeft = 0, kRight = 1, kBottom = 2, kTop = 3;
+
+// Van Leer's limiter (a bounded second-order face value): phi_f = phi_U + psi(r)/2 (phi_D -
+// phi_U), r = (phi_U - phi_UU)/(phi_D - phi_U), psi = (r + |r|)/(1 + |r|).
+double face_value(double uu, double u, double d, ConvectionScheme scheme) {
+  if (scheme == ConvectionScheme::upwind) return u;
+  const double den = d - u;
+  if (std::abs(den) < 1e-300) return u;
+  const double r = (u - uu) / den;
+  const double psi = (r + std::abs(r)) / (1.0 + std::abs(r));
+  return u + 0.5 * psi * den;
+}
+
+}  // namespace
+
+struct GasSolver::PressureSystem {
+  Eigen::SparseMatrix<double> matrix;
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
+                           Eigen::IncompleteCholesky<double>>
+      cg;
+  Field2D eps;  // the void fraction it was built for
+  double dt = 0.0;
+};
+
+GasSolver::~GasSolver() = default;
+GasSolver::GasSolver(GasSolver&&) noexcept = default;
+GasSolver& GasSolver::operator=(GasSolver&&) noexcept = default;
+
+GasSolver::GasSolver(const GasGridSpec& grid, const GasProperties& gas,
+                     const GasSolverSettings& settings)
+    : grid_(grid),
+      gas_(gas),
+      settings_(settings),
+      dx_(grid.width_m / grid.nx),
+      dy_(grid.height_m / grid.ny),
+      p_(grid.nx, grid.ny, gas.pressure_pa),
+      rho_(grid.nx, grid.ny, gas.density()),
+      eps_(grid.nx, grid.ny, 1.0),
+      eps_next_(grid.nx, grid.ny, 1.0),
+      rho_old_(grid.nx, grid.ny, gas.density()),
+      eps_old_(grid.nx, grid.ny, 1.0),
+      u_(grid.nx + 1, grid.ny, 0.0),
+      v_(grid.nx, grid.ny + 1, 0.0),
+      src_u_(grid.nx + 1, grid.ny, 0.0),
+      src_v_(grid.nx, grid.ny + 1, 0.0) {
+  apply_scalar_boundaries(eps_, false);
+  apply_scalar_boundaries(rho_, false);
+  apply_scalar_boundaries(p_, true);
+  apply_velocity_boundaries(u_, v_);
+}
+
+void GasSolver::apply_scalar_boundaries(Field2D& f, bool pressure) const {
+  const int nx = grid_.nx, ny = grid_.ny;
+  const double p_out = gas_.pressure_pa;
+  for (int j = 0; j < ny; ++j) {
+    if (periodic_x()) {
+      f(-1, j) = f(nx - 1, j);
+      f(nx, j) = f(0, j);
+    } else {
+      // Outflow fixes the pressure on the face; elsewhere the gradient vanishes.
+      const bool out_l = pressure && grid_.sides[kLeft].kind == GasBoundaryKind::outflow;
+      const bool out_r = pressure && grid_.sides[kRight].kind == GasBoundaryKind::outflow;
+      f(-1, j) = out_l ? 2.0 * p_out - f(0, j) : f(0, j);
+      f(nx, j) = out_r ? 2.0 * p_out - f(nx - 1, j) : f(nx - 1, j);
+    }
+  }
+  for (int i = -1; i <= nx; ++i) {
+    if (periodic_y()) {
+      f(i, -1) = f(i, ny - 1);
+      f(i, ny) = f(i, 0);
+    } else {
+      const bool out_b = pressure && grid_.sides[kBottom].kind == GasBoundaryKind::outflow;
+      const bool out_t = pressure && grid_.sides[kTop].kind == GasBoundaryKind::outflow;
+      f(i, -1) = out_b ? 2.0 * p_out - f(i, 0) : f(i, 0);
+      f(i, ny) = out_t ? 2.0 * p_out - f(i, ny - 1) : f(i, ny - 1);
+    }
+  }
+}
+
+void GasSolver::apply_velocity_boundaries(Field2D& u, Field2D& v) const {
+  const int nx = grid_.nx, ny = grid_.ny;
+  const GasSide &L = grid_.sides[kLeft], &R = grid_.sides[kRight];
+  const GasSide &B = grid_.sides[kBottom], &T = grid_.sides[kTop];
+  // Normal velocity on the boundary faces, and ghosts of the tangential velocity.
+  for (int j = 0; j < ny; ++j) {
+    if (periodic_x()) {
+      u(nx, j) = u(0, j);
+      u(-1, j) = u(nx - 1, j);
+      u(nx + 1, j) = u(1, j);
+      continue;
+    }
+    auto normal = [&](const GasSide& s, int face, int cell, double sign) {
+      switch (s.kind) {
+        case GasBoundaryKind::inflow: u(face, j) = sign * s.velocity_m_s / eps_next_(cell, j); break;
+        case GasBoundaryKind::outflow: break;  // from the momentum equation
+        default: u(face, j) = 0.0; break;
+      }
+    };
+    normal(L, 0, 0, 1.0);
+    normal(R, nx, nx - 1, -1.0);
+    u(-1, j) = u(0, j);
+    u(nx + 1, j) = u(nx, j);
+  }
+  for (int i = 0; i < nx; ++i) {
+    if (periodic_y()) {
+      v(i, ny) = v(i, 0);
+      v(i, -1) = v(i, ny - 1);
+      v(i, ny + 1) = v(i, 1);
+      continue;
+    }
+    auto normal = [&](const GasSide& s, int face, int cell, double sign) {
+      switch (s.kind) {
+        case GasBoundaryKind::inflow: v(i, face) = sign * s.velocity_m_s / eps_next_(i, cell); break;
+        case GasBoundaryKind::outflow: break;
+        default: v(i, face) = 0.0; break;
+      }
+    };
+    normal(B, 0, 0, 1.0);
+    normal(T, ny, ny - 1, -1.0);
+    v(i, -1) = v(i, 0);
+    v(i, ny + 1) = v(i, ny);
+  }
+  // Tangential ghosts: mirror about the wall speed (no slip), copy (free slip, outflow),
+  // or mirror about zero (inflow).
+  auto ghost = [](const GasSide& s, double inner) {
+    switch (s.kind) {
+      case GasBoundaryKind::no_slip: return 2.0 * s.velocity_m_s - inner;
+      case GasBoundaryKind::inflow: return -inner;
+      default: return inner;
+    }
+  };
+  for (int i = -1; i <= nx + 1; ++i) {
+    if (periodic_y()) {
+      u(i, -1) = u(i, ny - 1);
+      u(i, ny) = u(i, 0);
+    } else {
+      u(i, -1) = ghost(B, u(i, 0));
+      u(i, ny) = ghost(T, u(i, ny - 1));
+    }
+  }
+  for (int j = -1; j <= ny + 1; ++j) {
+    if (periodic_x()) {
+      v(-1, j) = v(nx - 1, j);
+      v(nx, j) = v(0, j);
+    } else {
+      v(-1, j) = ghost(L, v(0, j));
+      v(nx, j) = ghost(R, v(nx - 1, j));
+    }
+  }
+}
+
+void GasSolver::predict_momentum(double dt, Vec2 g, Field2D& us, Field2D& vs) const {
+  const int nx = grid_.nx, ny = grid_.ny;
+  const double mu = gas_.viscosity_pa_s;
+  const auto scheme = settings_.convection;
+  const Field2D &u = u_, &v = v_, &p = p_;
+  auto er = [&](int i, int j) { return eps_old_(i, j) * rho_old_(i, j); };
+  auto corner = [&](const Field2D& f, int i, int j) {  // at (i dx, j dy)
+    return 0.25 * (f(i - 1, j - 1) + f(i, j - 1) + f(i - 1, j) + f(i, j));
+  };
+  auto er_corner = [&](int i, int j) {
+    return 0.25 * (er(i - 1, j - 1) + er(i, j - 1) + er(i - 1, j) + er(i, j));
+  };
+  auto div = [&](int i, int j) { return (u(i + 1, j) - u(i, j)) / dx_ + (v(i, j + 1) - v(i, j)) / dy_; };
+  // Newtonian stress (MODEL.md 5): sigma = mu (grad u + grad u^T - 2/3 div u I).
+  auto sxx = [&](int i, int j) { return mu * (2.0 * (u(i + 1, j) - u(i, j)) / dx_ - 2.0 / 3.0 * div(i, j)); };
+  auto syy = [&](int i, int j) { return mu * (2.0 * (v(i, j + 1) - v(i, j)) / dy_ - 2.0 / 3.0 * div(i, j)); };
+  auto sxy = [&](int i, int j) {
+    return mu * ((u(i, j) - u(i, j - 1)) / dy_ + (v(i, j) - v(i - 1, j)) / dx_);
+  };
+  // The transported value across a face, upwind of the mass flux, with its far neighbour.
+  auto pick = [&](double flux, double m2, double m1, double p1, double p2) {
+    return flux >= 0.0 ? face_value(m2, m1, p1, scheme) : face_value(p2, p1, m1, scheme);
+  };
+
+  // u faces: unknown where the side is not a prescribed-velocity boundary.
+  const int i0 = periodic_x() || grid_.sides[kLeft].kind == GasBoundaryKind::outflow ? 0 : 1;
+  const int i1 = periodic_x() ? nx - 1 : (grid_.sides[kRight].kind == GasBoundaryKind::outflow ? nx : nx - 1);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = i0; i <= i1; ++i) {
+      const double er_f = 0.5 * (er(i - 1, j) + er(i, j));
+      const double fe = er(i, j) * 0.5 * (u(i, j) + u(i + 1, j));
+      const double fw = er(i - 1, j) * 0.5 * (u(i - 1, j) + u(i, j));
+      const double fn = er_corner(i, j + 1) * 0.5 * (v(i - 1, j + 1) + v(i, j + 1));
+      const double fs = er_corner(i, j) * 0.5 * (v(i - 1, j) + v(i, j));
+      const double ue = pick(fe, u(i - 1, j), u(i, j), u(i + 1, j), u(std::min(i + 2, nx + 1), j));
+      const double uw = pick(fw, u(std::max(i - 2, -1), j), u(i - 1, j), u(i, j), u(i + 1, j));
+      const double un = pick(fn, u(i, std::max(j - 1, -1)), u(i, j), u(i, j + 1), u(i, std::min(j + 2, ny)));
+      const double us_ = pick(fs, u(i, std::max(j - 2, -1)), u(i, j - 1), u(i, j), u(i, j + 1));
+      const double conv = (fe * ue - fw * uw) / dx_ + (fn * un - fs * us_) / dy_;
+      const double visc = (eps_old_(i, j) * sxx(i, j) - eps_old_(i - 1, j) * sxx(i - 1, j)) / dx_ +
+                          (corner(eps_old_, i, j + 1) * sxy(i, j + 1) - corner(eps_old_, i, j) * sxy(i, j)) / dy_;
+      const double eps_f = 0.5 * (eps_next_(i - 1, j) + eps_next_(i, j));
+      const double grad_p = (p(i, j) - p(i - 1, j)) / dx_;
+      // Eq. 10: d(eps rho u)/dt = -div(eps rho u u) - eps grad p - S_p + div(eps sigma) + eps rho g.
+      const double m = er_f * u(i, j) +
+                       dt * (-conv + visc - eps_f * grad_p + er_f * g.x + src_u_(i, j));
+      const double er_next = 0.5 * (eps_next_(i - 1, j) * rho_(i - 1, j) + eps_next_(i, j) * rho_(i, j));
+      us(i, j) = m / er_next;
+    }
+  }
+  const int j0 = periodic_y() || grid_.sides[kBottom].kind == GasBoundaryKind::outflow ? 0 : 1;
+  const int j1 = periodic_y() ? ny - 1 : (grid_.sides[kTop].kind == GasBoundaryKind::outflow ? ny : ny - 1);
+  for (int j = j0; j <= j1; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const double er_f = 0.5 * (er(i, j - 1) + er(i, j));
+      const double fn = er(i, j) * 0.5 * (v(i, j) + v(i, j + 1));
+      const double fs = er(i, j - 1) * 0.5 * (v(i, j - 1) + v(i, j));
+      const double fe = er_corner(i + 1, j) * 0.5 * (u(i + 1, j - 1) + u(i + 1, j));
+      const double fw = er_corner(i, j) * 0.5 * (u(i, j - 1) + u(i, j));
+      const double vn = pick(fn, v(i, j - 1), v(i, j), v(i, j + 1), v(i, std::min(j + 2, ny + 1)));
+      const double vs_ = pick(fs, v(i, std::max(j - 2, -1)), v(i, j - 1), v(i, j), v(i, j + 1));
+      const double ve = pick(fe, v(std::max(i - 1, -1), j), v(i, j), v(i + 1, j), v(std::min(i + 2, nx), j));
+      const double vw = pick(fw, v(std::max(i - 2, -1), j), v(i - 1, j), v(i, j), v(i + 1, j));
+      const double conv = (fe * ve - fw * vw) / dx_ + (fn * vn - fs * vs_) / dy_;
+      const double visc = (corner(eps_old_, i + 1, j) * sxy(i + 1, j) - corner(eps_old_, i, j) * sxy(i, j)) / dx_ +
+                          (eps_old_(i, j) * syy(i, j) - eps_old_(i, j - 1) * syy(i, j - 1)) / dy_;
+      const double eps_f = 0.5 * (eps_next_(i, j - 1) + eps_next_(i, j));
+      const double grad_p = (p(i, j) - p(i, j - 1)) / dy_;
+      const double m = er_f * v(i, j) +
+                       dt * (-conv + visc - eps_f * grad_p + er_f * g.y + src_v_(i, j));
+      const double er_next = 0.5 * (eps_next_(i, j - 1) * rho_(i, j - 1) + eps_next_(i, j) * rho_(i, j));
+      vs(i, j) = m / er_next;
+    }
+  }
+}
+
+GasStepReport GasSolver::correct_pressure(double dt, Field2D& us, Field2D& vs) {
+  // Continuity (Eq. 9) with rho^{n+1} = rho* + c p' and face fluxes eps_f rho_f u, where
+  // u = u* - dt/rho_f grad p': a symmetric positive definite system for p'.
+  const int nx = grid_.nx, ny = grid_.ny, n = nx * ny;
+  const double c = gas_.compressibility();
+  auto id = [nx](int i, int j) { return j * nx + i; };
+  auto rho_face_x = [&](int i, int j) { return 0.5 * (rho_(i - 1, j) + rho_(i, j)); };
+  auto rho_face_y = [&](int i, int j) { return 0.5 * (rho_(i, j - 1) + rho_(i, j)); };
+  auto eps_face_x = [&](int i, int j) { return 0.5 * (eps_next_(i - 1, j) + eps_next_(i, j)); };
+  auto eps_face_y = [&](int i, int j) { return 0.5 * (eps_next_(i, j - 1) + eps_next_(i, j)); };
+  const bool out[4] = {grid_.sides[kLeft].kind == GasBoundaryKind::outflow,
+                       grid_.sides[kRight].kind == GasBoundaryKind::outflow,
+                       grid_.sides[kBottom].kind == GasBoundaryKind::outflow,
+                       grid_.sides[kTop].kind == GasBoundaryKind::outflow};
+
+  bool rebuild = !system_ || system_->dt != dt;
+  if (!rebuild) {
+    for (int j = -1; j <= ny && !rebuild; ++j)
+      for (int i = -1; i <= nx; ++i)
+        if (system_->eps(i, j) != eps_next_(i, j)) {
+          rebuild = true;
+          break;
+        }
+  }
+  std::vector<Eigen::Triplet<double>> entries;
+  if (rebuild) entries.reserve(5 * n);
+  Eigen::VectorXd rhs(n);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const int row = id(i, j);
+      // Mass residual with the predicted velocities.
+      const double flux = (eps_face_x(i + 1, j) * rho_face_x(i + 1, j) * us(i + 1, j) -
+                           eps_face_x(i, j) * rho_face_x(i, j) * us(i, j)) / dx_ +
+                          (eps_face_y(i, j + 1) * rho_face_y(i, j + 1) * vs(i, j + 1) -
+                           eps_face_y(i, j) * rho_face_y(i, j) * vs(i, j)) / dy_;
+      rhs[row] = -((eps_next_(i, j) * rho_(i, j) - eps_old_(i, j) * rho_old_(i, j)) / dt + flux);
+      if (!rebuild) continue;
+      double diag = eps_next_(i, j) * c / dt;
+      auto couple = [&](bool interior, bool outflow, int ni, int nj, double eps_f, double h) {
+        const double a = dt * eps_f / (h * h);
+        if (interior) {
+          diag += a;
+          entries.emplace_back(row, id(ni, nj), -a);
+        } else if (outflow) {
+          diag += 2.0 * a;  // p' = 0 on the outflow face
+        }
+      };
+      couple(i > 0 || periodic_x(), out[kLeft], (i + nx - 1) % nx, j, eps_face_x(i, j), dx_);
+      couple(i < nx - 1 || periodic_x(), out[kRight], (i + 1) % nx, j, eps_face_x(i + 1, j), dx_);
+      couple(j > 0 || periodic_y(), out[kBottom], i, (j + ny - 1) % ny, eps_face_y(i, j), dy_);
+      couple(j < ny - 1 || periodic_y(), out[kTop], i, (j + 1) % ny, eps_face_y(i, j + 1), dy_);
+      entries.emplace_back(row, row, diag);
+    }
+  }
+  if (rebuild) {
+    if (!system_) system_ = std::make_unique<PressureSystem>();
+    system_->matrix.resize(n, n);
+    system_->matrix.setFromTriplets(entries.begin(), entries.end());
+    system_->cg.setTolerance(settings_.tolerance);
+    system_->cg.setMaxIterations(settings_.max_iterations);
+    system_->cg.compute(system_->matrix);
+    system_->eps = eps_next_;
+    system_->dt = dt;
+  }
+  auto& cg = system_->cg;
+  const Eigen::VectorXd pc = cg.solve(rhs);
+
+  GasStepReport rep;
+  rep.iterations = static_cast<int>(cg.iterations());
+  rep.solver_residual = cg.error();
+  Field2D pcor(nx, ny, 0.0);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) pcor(i, j) = pc[id(i, j)];
+  // Ghosts of p': periodic wrap, minus the cell on an outflow face, else zero gradient.
+  for (int j = 0; j < ny; ++j) {
+    pcor(-1, j) = periodic_x() ? pcor(nx - 1, j) : (out[kLeft] ? -pcor(0, j) : pcor(0, j));
+    pcor(nx, j) = periodic_x() ? pcor(0, j) : (out[kRight] ? -pcor(nx - 1, j) : pcor(nx - 1, j));
+  }
+  for (int i = 0; i < nx; ++i) {
+    pcor(i, -1) = periodic_y() ? pcor(i, ny - 1) : (out[kBottom] ? -pcor(i, 0) : pcor(i, 0));
+    pcor(i, ny) = periodic_y() ? pcor(i, 0) : (out[kTop] ? -pcor(i, ny - 1) : pcor(i, ny - 1));
+  }
+  // Velocity correction on every face whose velocity is not prescribed.
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i <= nx; ++i) {
+      const bool boundary = !periodic_x() && (i == 0 || i == nx);
+      if (boundary && !(i == 0 ? out[kLeft] : out[kRight])) continue;
+      us(i, j) -= dt / rho_face_x(i, j) * (pcor(i, j) - pcor(i - 1, j)) / dx_;
+    }
+  }
+  for (int j = 0; j <= ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const bool boundary = !periodic_y() && (j == 0 || j == ny);
+      if (boundary && !(j == 0 ? out[kBottom] : out[kTop])) continue;
+      vs(i, j) -= dt / rho_face_y(i, j) * (pcor(i, j) - pcor(i, j - 1)) / dy_;
+    }
+  }
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) p_(i, j) += pcor(i, j);
+  return rep;
+}
+
+double GasSolver::continuity_residual(double dt) const {
+  // The discrete Eq. 9 as the pressure correction posed it (face densities of the old
+  // level), relative to rho/dt.
+  const int nx = grid_.nx, ny = grid_.ny;
+  const double c = gas_.compressibility();
+  double worst = 0.0;
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      auto rfx = [&](int a, int b) { return 0.5 * (rho_old_(a - 1, b) + rho_old_(a, b)); };
+      auto rfy = [&](int a, int b) { return 0.5 * (rho_old_(a, b - 1) + rho_old_(a, b)); };
+      auto efx = [&](int a, int b) { return 0.5 * (eps_(a - 1, b) + eps_(a, b)); };
+      auto efy = [&](int a, int b) { return 0.5 * (eps_(a, b - 1) + eps_(a, b)); };
+      const double flux = (efx(i + 1, j) * rfx(i + 1, j) * u_(i + 1, j) - efx(i, j) * rfx(i, j) * u_(i, j)) / dx_ +
+                          (efy(i, j + 1) * rfy(i, j + 1) * v_(i, j + 1) - efy(i, j) * rfy(i, j) * v_(i, j)) / dy_;
+      const double r = (eps_(i, j) * c * p_(i, j) - eps_old_(i, j) * rho_old_(i, j)) / dt + flux;
+      worst = std::max(worst, std::abs(r) / (rho_old_(i, j) / dt));
+    }
+  }
+  return worst;
+}
+
+GasStepReport GasSolver::step(double dt, Vec2 g) {
+  rho_old_ = rho_;
+  eps_old_ = eps_;
+  apply_scalar_boundaries(eps_next_, false);
+  Field2D us = u_, vs = v_;
+  apply_velocity_boundaries(u_, v_);
+  predict_momentum(dt, g, us, vs);
+  apply_velocity_boundaries(us, vs);
+  GasStepReport rep = correct_pressure(dt, us, vs);
+  u_ = us;
+  v_ = vs;
+  eps_ = eps_next_;
+  const double c = gas_.compressibility();
+  for (int j = 0; j < grid_.ny; ++j)
+    for (int i = 0; i < grid_.nx; ++i) rho_(i, j) = c * p_(i, j);
+  apply_scalar_boundaries(p_, true);
+  apply_scalar_boundaries(rho_, false);
+  apply_scalar_boundaries(eps_, false);
+  rep.continuity_residual = continuity_residual(dt);
+  apply_velocity_boundaries(u_, v_);
+  return rep;
+}
+
+double GasSolver::mass_per_depth() const {
+  double m = 0.0;
+  for (int j = 0; j < grid_.ny; ++j)
+    for (int i = 0; i < grid_.nx; ++i) m += eps_(i, j) * rho_(i, j) * dx_ * dy_;
+  return m;
+}
+
+double GasSolver::stable_dt() const {
+  // Explicit convection and diffusion together in 2-D:
+  // dt <= 1 / (2 nu (1/dx^2 + 1/dy^2) + max(|u|/dx + |v|/dy)).
+  double rate = 0.0;
+  for (int j = 0; j < grid_.ny; ++j) {
+    for (int i = 0; i < grid_.nx; ++i) {
+      const double uc = 0.5 * std::abs(u_(i, j) + u_(i + 1, j));
+      const double vc = 0.5 * std::abs(v_(i, j) + v_(i, j + 1));
+      rate = std::max(rate, uc / dx_ + vc / dy_);
+    }
+  }
+  // Speeds the boundaries impose count from the first step, before the flow carries them.
+  for (int s = 0; s < 4; ++s) {
+    const double h = s < 2 ? dx_ : dy_;
+    if (grid_.sides[s].kind == GasBoundaryKind::inflow || grid_.sides[s].kind == GasBoundaryKind::no_slip)
+      rate = std::max(rate, std::abs(grid_.sides[s].velocity_m_s) / h);
+  }
+  const double nu = gas_.viscosity_pa_s / gas_.density();
+  return 1.0 / (2.0 * nu * (1.0 / (dx_ * dx_) + 1.0 / (dy_ * dy_)) + rate);
+}
+
+}  // namespace riser

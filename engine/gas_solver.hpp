@@ -1,0 +1,117 @@
+#pragma once
+// The gas phase of MODEL.md 5 (paper Eqs. 9-10, Kuipers et al. 1992): volume-averaged
+// continuity and momentum of a compressible, isothermal ideal gas on a staggered Cartesian
+// grid, advanced with an explicit momentum predictor and an implicit pressure correction.
+//
+// Grid: cell (i, j) has centre ((i + 1/2) dx, (j + 1/2) dy) and holds p, rho, eps;
+// u(i, j) lives on the vertical face x = i dx (i = 0..nx), v(i, j) on the horizontal face
+// y = j dy (j = 0..ny). Velocities are interstitial (the superficial velocity is eps u).
+#include <array>
+#include <cstdint>
+#include <memory>
+
+#include "engine/field2d.hpp"
+#include "engine/vec2.hpp"
+
+namespace riser {
+
+// Air at 293 K and 1.2 bar by default (MODEL.md 5).
+struct GasProperties {
+  double pressure_pa = 1.2e5;          // reference (outlet) pressure
+  double temperature_k = 293.0;
+  double molar_mass_kg_mol = 0.02897;
+  double viscosity_pa_s = 1.81e-5;
+  // rho = p M / (R T): the isothermal ideal gas.
+  double compressibility() const { return molar_mass_kg_mol / (8.314462618 * temperature_k); }
+  double density() const { return pressure_pa * compressibility(); }
+};
+
+enum class GasBoundaryKind {
+  no_slip,    // wall; may move tangentially (a lid)
+  free_slip,  // wall without shear
+  inflow,     // prescribed superficial velocity normal to the side, no tangential flow
+  outflow,    // prescribed pressure
+  periodic,
+};
+
+struct GasSide {
+  GasBoundaryKind kind = GasBoundaryKind::no_slip;
+  double velocity_m_s = 0.0;  // inflow: superficial speed into the domain; no_slip: tangential wall speed
+};
+
+struct GasGridSpec {
+  int nx = 16, ny = 400;
+  double width_m = 0.08, height_m = 2.0;
+  std::array<GasSide, 4> sides{};  // left, right, bottom, top (as Side)
+};
+
+enum class ConvectionScheme { upwind, van_leer };
+
+struct GasSolverSettings {
+  double tolerance = 1e-8;  // relative residual of the pressure-correction solve
+  int max_iterations = 2000;
+  ConvectionScheme convection = ConvectionScheme::van_leer;
+};
+
+struct GasStepReport {
+  int iterations = 0;            // of the pressure-correction solver
+  double solver_residual = 0.0;  // its relative residual
+  double continuity_residual = 0.0;  // max |discrete continuity| / (rho / dt), after the step
+};
+
+class GasSolver {
+ public:
+  GasSolver(const GasGridSpec& grid, const GasProperties& gas, const GasSolverSettings& settings);
+  ~GasSolver();
+  GasSolver(GasSolver&&) noexcept;
+  GasSolver& operator=(GasSolver&&) noexcept;
+
+  // One step of dt with gravity g; uses the void fraction set for the new time level and
+  // the momentum sources (N/m^3, on the u and v faces) from the particles.
+  GasStepReport step(double dt_s, Vec2 gravity_m_s2);
+
+  // The void fraction at the new time level (cell-centred); defaults to 1.
+  Field2D& void_fraction_next() { return eps_next_; }
+  // Momentum source per unit volume on u faces (x) and v faces (y): -S_p of Eq. 10.
+  Field2D& source_x() { return src_u_; }
+  Field2D& source_y() { return src_v_; }
+
+  const Field2D& u() const { return u_; }
+  const Field2D& v() const { return v_; }
+  const Field2D& pressure() const { return p_; }
+  const Field2D& density() const { return rho_; }
+  const Field2D& void_fraction() const { return eps_; }
+  Field2D& u_mutable() { return u_; }
+  Field2D& v_mutable() { return v_; }
+  const GasGridSpec& grid() const { return grid_; }
+  double dx() const { return dx_; }
+  double dy() const { return dy_; }
+
+  // Sum of eps rho over the cells, per unit slab depth (kg/m).
+  double mass_per_depth() const;
+  // The largest dt for which the explicit convection and diffusion are stable.
+  double stable_dt() const;
+
+ private:
+  void apply_velocity_boundaries(Field2D& u, Field2D& v) const;
+  void apply_scalar_boundaries(Field2D& f, bool pressure) const;
+  void predict_momentum(double dt, Vec2 g, Field2D& u_star, Field2D& v_star) const;
+  GasStepReport correct_pressure(double dt, Field2D& u_star, Field2D& v_star);
+  double continuity_residual(double dt) const;
+  bool periodic_x() const { return grid_.sides[0].kind == GasBoundaryKind::periodic; }
+  bool periodic_y() const { return grid_.sides[2].kind == GasBoundaryKind::periodic; }
+
+  // The pressure-correction operator and its preconditioner, kept while the void fraction
+  // and dt stay the same (a gas without particles factorises once).
+  struct PressureSystem;
+  std::unique_ptr<PressureSystem> system_;
+
+  GasGridSpec grid_;
+  GasProperties gas_;
+  GasSolverSettings settings_;
+  double dx_, dy_;
+  Field2D p_, rho_, eps_, eps_next_, rho_old_, eps_old_;
+  Field2D u_, v_, src_u_, src_v_;
+};
+
+}  // namespace riser
