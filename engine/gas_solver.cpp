@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 namespace riser {
@@ -27,9 +28,8 @@ double face_value(double uu, double u, double d, ConvectionScheme scheme) {
 
 struct GasSolver::PressureSystem {
   Eigen::SparseMatrix<double> matrix;
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
-                           Eigen::IncompleteCholesky<double>>
-      cg;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  bool analysed = false;
   Field2D eps;  // the void fraction it was built for
   double dt = 0.0;
 };
@@ -295,18 +295,31 @@ GasStepReport GasSolver::correct_pressure(double dt, Field2D& us, Field2D& vs) {
     if (!system_) system_ = std::make_unique<PressureSystem>();
     system_->matrix.resize(n, n);
     system_->matrix.setFromTriplets(entries.begin(), entries.end());
-    system_->cg.setTolerance(settings_.tolerance);
-    system_->cg.setMaxIterations(settings_.max_iterations);
-    system_->cg.compute(system_->matrix);
+    // The pattern never changes: analyse once, refactorise when the values change.
+    if (!system_->analysed) {
+      system_->ldlt.analyzePattern(system_->matrix);
+      system_->analysed = true;
+    }
+    system_->ldlt.factorize(system_->matrix);
     system_->eps = eps_next_;
     system_->dt = dt;
   }
-  auto& cg = system_->cg;
-  const Eigen::VectorXd pc = cg.solve(rhs);
+  // A direct sparse Cholesky (LDL^T): the riser grid is narrow, so the band is small and a
+  // factorisation costs less than the conjugate-gradient iterations it replaces (measured
+  // in docs/performance.md). Iterative refinement holds it to the tolerance.
+  Eigen::VectorXd pc = system_->ldlt.solve(rhs);
+  const double rhs_norm = std::max(rhs.norm(), 1e-300);
+  double residual = (system_->matrix * pc - rhs).norm() / rhs_norm;
+  int solves = 1;
+  while (residual > settings_.tolerance && solves < 4) {
+    pc += system_->ldlt.solve(rhs - system_->matrix * pc);
+    residual = (system_->matrix * pc - rhs).norm() / rhs_norm;
+    ++solves;
+  }
 
   GasStepReport rep;
-  rep.iterations = static_cast<int>(cg.iterations());
-  rep.solver_residual = cg.error();
+  rep.iterations = solves;
+  rep.solver_residual = residual;
   Field2D pcor(nx, ny, 0.0);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) pcor(i, j) = pc[id(i, j)];

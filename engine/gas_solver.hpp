@@ -48,13 +48,12 @@ struct GasGridSpec {
 enum class ConvectionScheme { upwind, van_leer };
 
 struct GasSolverSettings {
-  double tolerance = 1e-8;  // relative residual of the pressure-correction solve
-  int max_iterations = 2000;
+  double tolerance = 1e-8;  // relative residual the pressure-correction solve must reach
   ConvectionScheme convection = ConvectionScheme::van_leer;
 };
 
 struct GasStepReport {
-  int iterations = 0;            // of the pressure-correction solver
+  int iterations = 0;            // solves of the pressure correction (1 + refinements)
   double solver_residual = 0.0;  // its relative residual
   double continuity_residual = 0.0;  // max |discrete continuity| / (rho / dt), after the step
 };

@@ -1,8 +1,10 @@
-// The gas phase (MODEL.md 5) against analytic solutions, and its mass conservation
-// (MODEL.md 9). The lid-driven cavity against Ghia et al. is in long_validations.cpp.
+// The gas phase (MODEL.md 5) against analytic and published solutions, and its mass
+// conservation (MODEL.md 9).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 
 #include "engine/gas_solver.hpp"
@@ -39,6 +41,50 @@ TEST(GasSolver, PlanePoiseuilleWithin1PercentOn20Cells) {
     const double x = (i + 0.5) * gas.dx();
     const double exact = rho * g * x * (w - x) / (2.0 * mu);
     for (int j = 0; j < grid.ny; ++j) EXPECT_NEAR(gas.v()(i, j), exact, 0.01 * vmax) << i;
+  }
+}
+
+// Ghia, Ghia and Shin (1982), Re = 100: u on the vertical centreline, v on the horizontal.
+constexpr double kGhiaY[] = {1.0000, 0.9766, 0.9688, 0.9609, 0.9531, 0.8516, 0.7344, 0.6172, 0.5000,
+                             0.4531, 0.2813, 0.1719, 0.1016, 0.0703, 0.0625, 0.0547, 0.0000};
+constexpr double kGhiaU[] = {1.00000, 0.84123, 0.78871, 0.73722, 0.68717, 0.23151, 0.00332, -0.13641, -0.20581,
+                             -0.21090, -0.15662, -0.10150, -0.06434, -0.04775, -0.04192, -0.03717, 0.00000};
+constexpr double kGhiaX[] = {1.0000, 0.9688, 0.9609, 0.9531, 0.9453, 0.9063, 0.8594, 0.8047, 0.5000,
+                             0.2344, 0.2266, 0.1563, 0.0938, 0.0781, 0.0703, 0.0625, 0.0000};
+constexpr double kGhiaV[] = {0.00000, -0.05906, -0.07391, -0.10313, -0.08864, -0.16914, -0.22445, -0.24533, 0.05454,
+                             0.17527, 0.17507, 0.16077, 0.12317, 0.10890, 0.10091, 0.09233, 0.00000};
+
+TEST(GasSolver, LidDrivenCavityAtRe100MatchesGhia) {
+  GasGridSpec grid;
+  grid.nx = grid.ny = 64;
+  grid.width_m = grid.height_m = 0.01;
+  GasProperties air;
+  const double nu = air.viscosity_pa_s / air.density();
+  const double lid = 100.0 * nu / grid.width_m;  // Re = U L / nu = 100
+  grid.sides = {GasSide{K::no_slip}, GasSide{K::no_slip}, GasSide{K::no_slip}, GasSide{K::no_slip, lid}};
+  GasSolver gas(grid, air, GasSolverSettings{});
+  // stable_dt() at the steady state's speeds: the lid sets them.
+  const double nu_dt = 1.0 / (2.0 * nu * 2.0 / (gas.dx() * gas.dx()) + 2.0 * lid / gas.dx());
+  const double dt = 0.8 * nu_dt;
+  const double t_end = 20.0 * grid.width_m / lid;  // 20 convective times: steady
+  for (double t = 0.0; t < t_end; t += dt) gas.step(dt, {0.0, 0.0});
+  const int mid = grid.nx / 2;
+  for (std::size_t k = 0; k < std::size(kGhiaY); ++k) {
+    // u on x = L/2 (a column of u faces), interpolated in y between face centres.
+    const double y = kGhiaY[k] * grid.height_m;
+    const double s = y / gas.dy() - 0.5;
+    const int j = std::clamp(static_cast<int>(std::floor(s)), -1, grid.ny - 1);
+    const double f = s - j;
+    const double u = (1 - f) * gas.u()(mid, j) + f * gas.u()(mid, j + 1);
+    EXPECT_NEAR(u / lid, kGhiaU[k], 0.02) << "y = " << kGhiaY[k];
+  }
+  for (std::size_t k = 0; k < std::size(kGhiaX); ++k) {
+    const double x = kGhiaX[k] * grid.width_m;
+    const double s = x / gas.dx() - 0.5;
+    const int i = std::clamp(static_cast<int>(std::floor(s)), -1, grid.nx - 1);
+    const double f = s - i;
+    const double v = (1 - f) * gas.v()(i, mid) + f * gas.v()(i + 1, mid);
+    EXPECT_NEAR(v / lid, kGhiaV[k], 0.02) << "x = " << kGhiaX[k];
   }
 }
 
