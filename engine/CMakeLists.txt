@@ -10,10 +10,12 @@ add_library(riser_engine STATIC
   event_driver.cpp
   event_heap.cpp
   gas_solver.cpp
+  particle_forces.cpp
   placement.cpp
   run_recorder.cpp
   scene_loader.cpp
   simulation.cpp
+  void_fraction.cpp
 )
 target_include_directories(riser_engine PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(riser_engine

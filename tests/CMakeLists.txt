@@ -10,7 +10,9 @@ add_executable(engine_tests
   test_event_heap.cpp
   test_gas_solver.cpp
   test_haff.cpp
+  test_particle_forces.cpp
   test_scene_loader.cpp
+  test_void_fraction.cpp
   test_wall_impacts.cpp
 )
 target_link_libraries(engine_tests PRIVATE riser_engine riser_options GTest::gtest_main)

@@ -1,0 +1,98 @@
+#include "engine/particle_forces.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace riser {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+double sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+}  // namespace
+
+double particle_reynolds(double eps, double slip_speed, double d, const GasState& gas) {
+  return eps * gas.density_kg_m3 * slip_speed * d / gas.viscosity_pa_s;
+}
+
+double drag_coefficient(double re) {
+  if (re <= 0.0) return 0.0;  // no slip: the force vanishes anyway
+  return re < 1000.0 ? 24.0 / re * (1.0 + 0.15 * std::pow(re, 0.687)) : 0.44;
+}
+
+Vec2 drag_force(Vec2 slip, double eps, double d, const GasState& gas) {
+  const double w = norm(slip);
+  if (w == 0.0) return {};
+  const double re = particle_reynolds(eps, w, d, gas);
+  return (0.125 * kPi * d * d * drag_coefficient(re) * gas.density_kg_m3 * w *
+          std::pow(eps, -2.7)) * slip;
+}
+
+double shear_lift_coefficient(double re_p, double chi, double w, double d, const GasState& gas) {
+  if (re_p <= 0.0 || chi == 0.0 || w == 0.0) return 0.0;
+  const double re_chi = gas.density_kg_m3 * std::abs(chi) * d * d / (4.0 * gas.viscosity_pa_s);
+  const double saffman = 8.225 * std::sqrt(re_chi) / re_p;
+  if (re_p <= 40.0) {
+    const double root_xi = std::sqrt(d * std::abs(chi) / (2.0 * w));
+    return saffman * ((1.0 - 0.3314 * root_xi) * std::exp(-re_p / 10.0) + 0.3314 * root_xi);
+  }
+  return saffman * 0.0741 * std::sqrt(re_chi);
+}
+
+Vec2 shear_lift_force(Vec2 slip, double chi, double eps, double d, const GasState& gas) {
+  const double w = norm(slip);
+  const double c = shear_lift_coefficient(particle_reynolds(eps, w, d, gas), chi, w, d, gas);
+  return {0.125 * kPi * d * d * c * gas.density_kg_m3 * w * w * sign(chi), 0.0};
+}
+
+double magnus_coefficient(double re_p, double omega_r, double w, double d) {
+  if (w == 0.0) return 0.0;
+  const double gamma = d * std::abs(omega_r) / (2.0 * w);
+  if (re_p < 10.0) return 2.0 * gamma;
+  if (re_p < 500.0) return 3.8 * gamma / std::sqrt(re_p);
+  return 0.40 * gamma;
+}
+
+Vec2 magnus_force(Vec2 slip, double omega_r, double eps, double d, const GasState& gas) {
+  const double w = norm(slip);
+  if (w == 0.0 || omega_r == 0.0) return {};
+  const double c = magnus_coefficient(particle_reynolds(eps, w, d, gas), omega_r, w, d);
+  // (w x omega_r e_z) / |omega_r| = sign(omega_r) (w_y, -w_x).
+  const Vec2 dir = sign(omega_r) * Vec2{slip.y, -slip.x};
+  return (0.125 * kPi * d * d * c * gas.density_kg_m3 * w) * dir;
+}
+
+double rotational_reynolds(double omega_r, double d, const GasState& gas) {
+  return gas.density_kg_m3 * std::abs(omega_r) * d * d / (4.0 * gas.viscosity_pa_s);
+}
+
+double torque_coefficient(double re) {
+  if (re <= 0.0) return 0.0;
+  if (re <= 10.0) return 16.0 / re;
+  double alpha = 6.45, beta = 32.1;
+  if (re <= 20.0) {
+    alpha = 5.32;
+    beta = 37.2;
+  } else if (re <= 50.0) {
+    alpha = 6.44;
+    beta = 32.2;
+  }
+  return (alpha / std::sqrt(re) + beta / re) / kPi;
+}
+
+double fluid_torque(double omega_r, double d, const GasState& gas) {
+  const double c = torque_coefficient(rotational_reynolds(omega_r, d, gas));
+  return -kPi * std::pow(d, 5) * c * gas.density_kg_m3 * std::abs(omega_r) * omega_r / 64.0;
+}
+
+double terminal_velocity(double d, double rho_p, double g, const GasState& gas) {
+  const double weight = rho_p * kPi * d * d * d / 6.0 * g;
+  double lo = 0.0, hi = 1.0;
+  while (drag_force({0.0, hi}, 1.0, d, gas).y < weight) hi *= 2.0;
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (drag_force({0.0, mid}, 1.0, d, gas).y < weight ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace riser

@@ -1,0 +1,48 @@
+#pragma once
+// The forces and torque of the gas on one particle (MODEL.md 4; paper Eqs. 1-8, Table 1).
+// Pure functions of the local state; the coupling evaluates them at each particle.
+// Conventions: slip w = u - v (gas velocity at the particle minus particle velocity);
+// omega_r = omega - (1/2) curl u (Eq. 7), a z-component in 2-D.
+#include "engine/vec2.hpp"
+
+namespace riser {
+
+struct GasState {
+  double density_kg_m3 = 1.426;
+  double viscosity_pa_s = 1.81e-5;
+};
+
+// Eq. 4: Re_p = eps rho_g |u - v| d / mu_g.
+double particle_reynolds(double eps, double slip_speed, double diameter_m, const GasState& gas);
+// Eq. 3 (Rowe and Henwood 1961): 24/Re (1 + 0.15 Re^0.687) below Re = 1000, 0.44 above.
+double drag_coefficient(double re_p);
+// Eq. 2: (1/8) pi d^2 C_d rho_g |w| w eps^-2.7 (Richardson-Zaki).
+Vec2 drag_force(Vec2 slip, double eps, double diameter_m, const GasState& gas);
+
+// Table 1, Saffman (1965) with Mei's (1992) correction, for the gradient
+// chi = d(u_y - v_y)/dx (MODEL.md 4: Re_chi = rho |chi| d^2 / (4 mu), xi = d |chi| / (2 |w|)).
+double shear_lift_coefficient(double re_p, double chi, double slip_speed, double diameter_m,
+                              const GasState& gas);
+// Eq. 5: along x only, (1/8) pi d^2 C_LG rho |w|^2 sign(chi).
+Vec2 shear_lift_force(Vec2 slip, double chi, double eps, double diameter_m, const GasState& gas);
+
+// Table 1: C_LM = 2 gamma (Re_p < 10), 3.8 gamma Re_p^-1/2 (10..500, Oesterle 1994),
+// 0.40 gamma (above, Tsuji et al. 1985), gamma = d |omega_r| / (2 |w|). As printed, the
+// branches do not join at Re_p = 10 and 500.
+double magnus_coefficient(double re_p, double omega_r, double slip_speed, double diameter_m);
+// Eq. 6: (1/8) pi d^2 C_LM rho |w| (w x omega_r) / |omega_r|.
+Vec2 magnus_force(Vec2 slip, double omega_r, double eps, double diameter_m, const GasState& gas);
+
+// Re_omega = rho |omega_r| d^2 / (4 mu) (Table 1).
+double rotational_reynolds(double omega_r, double diameter_m, const GasState& gas);
+// Table 1 (Dennis et al. 1980) above Re_omega = 10; below, the creeping-flow limit
+// C_m = 16 / Re_omega (MODEL.md 4 decision: torque -pi mu d^3 omega_r).
+double torque_coefficient(double re_omega);
+// Eq. 8: I d omega/dt = -(1/64) pi d^5 C_m rho |omega_r| omega_r.
+double fluid_torque(double omega_r, double diameter_m, const GasState& gas);
+
+// The terminal velocity of a single particle falling through still gas under gravity g with
+// gravity and drag only (Eq. 1 at steady state, eps = 1), by bisection.
+double terminal_velocity(double diameter_m, double density_kg_m3, double g, const GasState& gas);
+
+}  // namespace riser
