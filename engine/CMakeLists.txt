@@ -5,6 +5,7 @@ add_library(riser_engine STATIC
   calendar_queue.cpp
   cell_grid.cpp
   collision_model.cpp
+  coupling.cpp
   diagnostics.cpp
   domain.cpp
   event_driver.cpp

@@ -5,6 +5,7 @@ add_executable(engine_tests
   test_bouncing_ball.cpp
   test_collision_model.cpp
   test_collision_time.cpp
+  test_coupling.cpp
   test_dense_bed.cpp
   test_event_driver.cpp
   test_event_heap.cpp

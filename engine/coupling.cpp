@@ -1,0 +1,95 @@
+#include "engine/coupling.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace riser {
+namespace {
+
+bool periodic_x(const GasGridSpec& g) { return g.sides[0].kind == GasBoundaryKind::periodic; }
+
+// Bilinear weights on a lattice of nodes at (x0 + a hx, y0 + b hy), a in [a_lo, a_hi],
+// b in [b_lo, b_hi]; indices beyond the range are folded onto its ends, or wrapped in a
+// periodic x (period n_wrap).
+NodeWeights lattice_weights(double x, double y, double x0, double y0, double hx, double hy,
+                            int a_lo, int a_hi, int b_lo, int b_hi, int n_wrap) {
+  const double s = (x - x0) / hx, t = (y - y0) / hy;
+  const int a = static_cast<int>(std::floor(s)), b = static_cast<int>(std::floor(t));
+  const double fs = std::clamp(s - a, 0.0, 1.0), ft = std::clamp(t - b, 0.0, 1.0);
+  auto fold_a = [&](int k) {
+    if (n_wrap > 0) return ((k % n_wrap) + n_wrap) % n_wrap;
+    return std::clamp(k, a_lo, a_hi);
+  };
+  auto fold_b = [&](int k) { return std::clamp(k, b_lo, b_hi); };
+  NodeWeights nw;
+  const int ia[4] = {a, a + 1, a, a + 1}, jb[4] = {b, b, b + 1, b + 1};
+  const double w[4] = {(1 - fs) * (1 - ft), fs * (1 - ft), (1 - fs) * ft, fs * ft};
+  for (int k = 0; k < 4; ++k) {
+    nw.i[k] = fold_a(ia[k]);
+    nw.j[k] = fold_b(jb[k]);
+    nw.w[k] = w[k];
+  }
+  return nw;
+}
+
+}  // namespace
+
+NodeWeights u_node_weights(const GasGridSpec& g, double x, double y) {
+  const double dx = g.width_m / g.nx, dy = g.height_m / g.ny;
+  return lattice_weights(x, y, 0.0, 0.5 * dy, dx, dy, 0, g.nx, 0, g.ny - 1, periodic_x(g) ? g.nx : 0);
+}
+
+NodeWeights v_node_weights(const GasGridSpec& g, double x, double y) {
+  const double dx = g.width_m / g.nx, dy = g.height_m / g.ny;
+  return lattice_weights(x, y, 0.5 * dx, 0.0, dx, dy, 0, g.nx - 1, 0, g.ny, periodic_x(g) ? g.nx : 0);
+}
+
+Vec2 interpolate_gas_velocity(const GasSolver& gas, double x, double y) {
+  const NodeWeights wu = u_node_weights(gas.grid(), x, y);
+  const NodeWeights wv = v_node_weights(gas.grid(), x, y);
+  Vec2 u;
+  for (int k = 0; k < 4; ++k) {
+    u.x += wu.w[k] * gas.u()(wu.i[k], wu.j[k]);
+    u.y += wv.w[k] * gas.v()(wv.i[k], wv.j[k]);
+  }
+  return u;
+}
+
+void add_reaction(GasSolver& gas, double x, double y, Vec2 f, double depth) {
+  const double volume = gas.dx() * gas.dy() * depth;
+  const NodeWeights wu = u_node_weights(gas.grid(), x, y);
+  const NodeWeights wv = v_node_weights(gas.grid(), x, y);
+  for (int k = 0; k < 4; ++k) {
+    gas.source_x()(wu.i[k], wu.j[k]) -= wu.w[k] * f.x / volume;
+    gas.source_y()(wv.i[k], wv.j[k]) -= wv.w[k] * f.y / volume;
+  }
+}
+
+void compute_void_fraction(const ParticleArrays& p, PorosityModel model, GasSolver& gas) {
+  const GasGridSpec& g = gas.grid();
+  const double dx = gas.dx(), dy = gas.dy(), cell = dx * dy;
+  Field2D& eps = gas.void_fraction_next();
+  Field2D solid(g.nx, g.ny, 0.0);
+  const bool wrap = periodic_x(g);
+  for (std::size_t n = 0; n < p.size(); ++n) {
+    const double r = p.radius[n], cx = p.x[n], cy = p.y[n];
+    const int i0 = static_cast<int>(std::floor((cx - r) / dx)), i1 = static_cast<int>(std::floor((cx + r) / dx));
+    const int j0 = std::max(0, static_cast<int>(std::floor((cy - r) / dy)));
+    const int j1 = std::min(g.ny - 1, static_cast<int>(std::floor((cy + r) / dy)));
+    for (int i = i0; i <= i1; ++i) {
+      int ic = i;
+      if (wrap) {
+        ic = ((i % g.nx) + g.nx) % g.nx;
+      } else if (i < 0 || i >= g.nx) {
+        continue;
+      }
+      for (int j = j0; j <= j1; ++j)
+        solid(ic, j) += disk_rectangle_overlap(cx, cy, r, i * dx, j * dy, (i + 1) * dx, (j + 1) * dy);
+    }
+  }
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i)
+      eps(i, j) = void_fraction_3d(std::max(0.0, 1.0 - solid(i, j) / cell), model);
+}
+
+}  // namespace riser

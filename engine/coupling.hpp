@@ -1,0 +1,41 @@
+#pragma once
+// Two-way coupling between particles and gas (MODEL.md 6): the void fraction from the
+// particle positions, the gas velocity interpolated to a particle from the staggered
+// nodes, and the particle's reaction force returned to the same nodes with the same
+// weights, so that the momentum given to the gas equals the momentum taken from the
+// particles to round-off.
+#include <array>
+
+#include "engine/gas_solver.hpp"
+#include "engine/particles.hpp"
+#include "engine/vec2.hpp"
+#include "engine/void_fraction.hpp"
+
+namespace riser {
+
+// Bilinear weights of the four staggered nodes around a point. Weights that would fall on
+// a ghost row or column are folded onto the nearest real node, in interpolation and in
+// reaction alike.
+struct NodeWeights {
+  std::array<int, 4> i{}, j{};
+  std::array<double, 4> w{};
+};
+
+// u nodes sit at (i dx, (j + 1/2) dy), v nodes at ((i + 1/2) dx, j dy).
+NodeWeights u_node_weights(const GasGridSpec& grid, double x, double y);
+NodeWeights v_node_weights(const GasGridSpec& grid, double x, double y);
+
+// The gas velocity at (x, y).
+Vec2 interpolate_gas_velocity(const GasSolver& gas, double x, double y);
+
+// Adds the reaction of a force F (N) exerted by the gas on a particle at (x, y) to the gas
+// momentum source: -F w / (dx dy D) on each node, D the slab depth (MODEL.md 1).
+// Shares that fall on prescribed-velocity boundary faces stay in the field (so the sums
+// balance exactly) but the solver does not apply them: the wall takes that momentum.
+void add_reaction(GasSolver& gas, double x, double y, Vec2 force_n, double slab_depth_m);
+
+// Fills the void fraction at the new time level from the particles (exact disk-cell areas,
+// then the porosity model). Parts of particles outside the grid are ignored.
+void compute_void_fraction(const ParticleArrays& p, PorosityModel model, GasSolver& gas);
+
+}  // namespace riser

@@ -1,0 +1,102 @@
+// Particle-gas coupling (MODEL.md 6): interpolation, exact momentum exchange and the void
+// fraction from particles.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "engine/coupling.hpp"
+
+namespace riser {
+namespace {
+
+GasGridSpec riser_grid() {
+  GasGridSpec g;
+  g.nx = 16;
+  g.ny = 40;
+  g.width_m = 0.08;
+  g.height_m = 0.2;
+  using K = GasBoundaryKind;
+  g.sides = {GasSide{K::no_slip}, GasSide{K::no_slip}, GasSide{K::inflow, 5.0}, GasSide{K::outflow}};
+  return g;
+}
+
+TEST(Coupling, WeightsSumToOne) {
+  const GasGridSpec g = riser_grid();
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> ux(0.0, g.width_m), uy(0.0, g.height_m);
+  for (int k = 0; k < 1000; ++k) {
+    const double x = ux(rng), y = uy(rng);
+    for (const NodeWeights& w : {u_node_weights(g, x, y), v_node_weights(g, x, y)}) {
+      double sum = 0.0;
+      for (int m = 0; m < 4; ++m) {
+        EXPECT_GE(w.w[m], 0.0);
+        sum += w.w[m];
+      }
+      EXPECT_NEAR(sum, 1.0, 1e-14);
+    }
+  }
+}
+
+TEST(Coupling, InterpolationIsExactForALinearField) {
+  // u = a + b x + c y on u nodes, v likewise: bilinear interpolation reproduces it away
+  // from the folded half-cells at the walls.
+  GasSolver gas(riser_grid(), GasProperties{}, GasSolverSettings{});
+  auto& u = gas.u_mutable();
+  auto& v = gas.v_mutable();
+  const double dx = gas.dx(), dy = gas.dy();
+  for (int j = -1; j <= 40; ++j)
+    for (int i = -1; i <= 17; ++i) u(i, j) = 1.0 + 20.0 * i * dx - 3.0 * (j + 0.5) * dy;
+  for (int j = -1; j <= 41; ++j)
+    for (int i = -1; i <= 16; ++i) v(i, j) = -2.0 + 7.0 * (i + 0.5) * dx + 11.0 * j * dy;
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> ux(dx, 0.08 - dx), uy(dy, 0.2 - dy);
+  for (int k = 0; k < 200; ++k) {
+    const double x = ux(rng), y = uy(rng);
+    const Vec2 w = interpolate_gas_velocity(gas, x, y);
+    EXPECT_NEAR(w.x, 1.0 + 20.0 * x - 3.0 * y, 1e-12);
+    EXPECT_NEAR(w.y, -2.0 + 7.0 * x + 11.0 * y, 1e-12);
+  }
+}
+
+TEST(Coupling, MomentumGivenToTheGasEqualsMomentumTakenFromParticles) {
+  GasSolver gas(riser_grid(), GasProperties{}, GasSolverSettings{});
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> ux(0.0, 0.08), uy(0.0, 0.2), uf(-1e-5, 1e-5);
+  const double depth = 5e-4;
+  Vec2 total;
+  for (int k = 0; k < 5000; ++k) {
+    const Vec2 f{uf(rng), uf(rng)};
+    add_reaction(gas, ux(rng), uy(rng), f, depth);
+    total += f;
+  }
+  const double volume = gas.dx() * gas.dy() * depth;
+  double sx = 0.0, sy = 0.0;
+  for (int j = 0; j < 40; ++j)
+    for (int i = 0; i <= 16; ++i) sx += gas.source_x()(i, j) * volume;
+  for (int j = 0; j <= 40; ++j)
+    for (int i = 0; i < 16; ++i) sy += gas.source_y()(i, j) * volume;
+  EXPECT_NEAR(sx, -total.x, 1e-18);
+  EXPECT_NEAR(sy, -total.y, 1e-18);
+}
+
+TEST(Coupling, VoidFractionConservesSolidArea) {
+  GasSolver gas(riser_grid(), GasProperties{}, GasSolverSettings{});
+  ParticleArrays p;
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> ux(2.5e-4, 0.08 - 2.5e-4), uy(2.5e-4, 0.2 - 2.5e-4);
+  for (int k = 0; k < 300; ++k) p.add(k, ux(rng), uy(rng), 0, 0, 0, 5e-4, 2620.0);
+  compute_void_fraction(p, PorosityModel::two_d, gas);
+  double solid = 0.0;
+  for (int j = 0; j < 40; ++j)
+    for (int i = 0; i < 16; ++i) solid += (1.0 - gas.void_fraction_next()(i, j)) * gas.dx() * gas.dy();
+  // Overlaps between the random disks do not matter: each disk's area is counted once.
+  EXPECT_NEAR(solid, 300 * std::numbers::pi * 2.5e-4 * 2.5e-4, 1e-15);
+  compute_void_fraction(p, PorosityModel::hoomans3d, gas);
+  for (int j = 0; j < 40; ++j)
+    for (int i = 0; i < 16; ++i) EXPECT_LE(gas.void_fraction_next()(i, j), 1.0);
+}
+
+}  // namespace
+}  // namespace riser
