@@ -61,6 +61,17 @@ GasSolver::GasSolver(const GasGridSpec& grid, const GasProperties& gas,
   apply_velocity_boundaries(u_, v_);
 }
 
+void GasSolver::initialize(Vec2 superficial) {
+  apply_scalar_boundaries(eps_next_, false);
+  eps_ = eps_next_;
+  eps_old_ = eps_next_;
+  for (int j = 0; j < grid_.ny; ++j)
+    for (int i = 0; i <= grid_.nx; ++i) u_(i, j) = superficial.x / (0.5 * (eps_(i - 1, j) + eps_(i, j)));
+  for (int j = 0; j <= grid_.ny; ++j)
+    for (int i = 0; i < grid_.nx; ++i) v_(i, j) = superficial.y / (0.5 * (eps_(i, j - 1) + eps_(i, j)));
+  apply_velocity_boundaries(u_, v_);
+}
+
 void GasSolver::apply_scalar_boundaries(Field2D& f, bool pressure) const {
   const int nx = grid_.nx, ny = grid_.ny;
   const double p_out = gas_.pressure_pa;

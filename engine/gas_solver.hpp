@@ -69,6 +69,10 @@ class GasSolver {
   // the momentum sources (N/m^3, on the u and v faces) from the particles.
   GasStepReport step(double dt_s, Vec2 gravity_m_s2);
 
+  // Sets the initial state: the void fraction from void_fraction_next() and a uniform
+  // superficial velocity (the plug flow of an inlet) in every interior face.
+  void initialize(Vec2 superficial_velocity_m_s);
+
   // The void fraction at the new time level (cell-centred); defaults to 1.
   Field2D& void_fraction_next() { return eps_next_; }
   // Momentum source per unit volume on u faces (x) and v faces (y): -S_p of Eq. 10.

@@ -11,7 +11,9 @@
 #include "engine/collapse_remedy.hpp"
 #include "engine/collision_model.hpp"
 #include "engine/domain.hpp"
+#include "engine/gas_solver.hpp"
 #include "engine/vec2.hpp"
+#include "engine/void_fraction.hpp"
 
 namespace riser {
 
@@ -48,6 +50,22 @@ struct EngineSpec {
   std::uint64_t max_events_per_step = 0;  // 0 = automatic
 };
 
+// The gas phase (MODEL.md 5). Without it particles move through vacuum, as in issue 2.
+struct GasSpec {
+  bool enabled = false;
+  GasProperties properties;      // air at 293 K and 1.2 bar
+  double inflow_velocity_m_s = 0.0;  // superficial, through every inflow side
+  int cells_x = 16, cells_y = 400;   // 5 mm cells on the paper's 0.08 x 2 m riser
+  GasSolverSettings solver;
+};
+
+// Forces of the gas on the particles (MODEL.md 4, 6).
+struct ForceSpec {
+  bool drag = true;
+  bool two_way = true;  // false: the gas does not feel the particles' reaction
+  PorosityModel porosity = PorosityModel::hoomans3d;
+};
+
 struct Scene {
   std::string title;
   std::string description;
@@ -63,6 +81,8 @@ struct Scene {
   double end_time_s = 1.0;
   OutputSpec output;
   EngineSpec engine;
+  GasSpec gas;
+  ForceSpec forces;
 };
 
 }  // namespace riser

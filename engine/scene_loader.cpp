@@ -184,6 +184,16 @@ class TableReader {
     return out;
   }
 
+  bool flag(std::string_view key, bool def) {
+    const toml::node* n = node(key);
+    if (!n) return def;
+    if (!n->is_boolean()) {
+      problems_.add(n->source(), full(key), fmt::format("expected true or false, got {}", type_name(*n)));
+      return def;
+    }
+    return *n->value<bool>();
+  }
+
   const toml::table* subtable(std::string_view key) {
     const toml::node* n = node(key);
     if (!n) return nullptr;
@@ -612,6 +622,31 @@ Scene build_scene(toml::table& root, const std::string& source_name,
       problems.add(t->get("cell_size")->source(), "engine.cell_size",
                    fmt::format("{:g} m is smaller than particles.diameter = {:g} m",
                                s.engine.cell_size_m, s.particles.diameter_m));
+    r.finish();
+  }
+  if (const toml::table* t = top.subtable("gas")) {
+    TableReader r(*t, "gas", problems);
+    GasSpec& g = s.gas;
+    g.enabled = r.flag("enabled", true);
+    g.properties.pressure_pa = *r.real("pressure", g.properties.pressure_pa, kPositive);
+    g.properties.temperature_k = *r.real("temperature", g.properties.temperature_k, kPositive);
+    g.properties.molar_mass_kg_mol = *r.real("molar_mass", g.properties.molar_mass_kg_mol, kPositive);
+    g.properties.viscosity_pa_s = *r.real("viscosity", g.properties.viscosity_pa_s, kPositive);
+    g.inflow_velocity_m_s = *r.real("inflow_velocity", 0.0, Range{});
+    g.cells_x = static_cast<int>(*r.integer("cells_x", g.cells_x, 1));
+    g.cells_y = static_cast<int>(*r.integer("cells_y", g.cells_y, 1));
+    g.solver.tolerance = *r.real("tolerance", g.solver.tolerance, Range{0.0, 1e-2, true, false});
+    g.solver.convection = r.choice("convection", ConvectionScheme::van_leer,
+                                   {{"van_leer", ConvectionScheme::van_leer},
+                                    {"upwind", ConvectionScheme::upwind}});
+    r.finish();
+  }
+  if (const toml::table* t = top.subtable("forces")) {
+    TableReader r(*t, "forces", problems);
+    s.forces.drag = r.flag("drag", true);
+    s.forces.two_way = r.flag("two_way", true);
+    s.forces.porosity = r.choice("porosity_model", PorosityModel::hoomans3d,
+                                 {{"hoomans3d", PorosityModel::hoomans3d}, {"two_d", PorosityModel::two_d}});
     r.finish();
   }
   top.finish();

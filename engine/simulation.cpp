@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/coupling.hpp"
+#include "engine/particle_forces.hpp"
 #include "engine/placement.hpp"
 
 namespace riser {
@@ -23,6 +25,23 @@ double largest_diameter(const ParticleArrays& p, double fallback) {
   double r = 0.0;
   for (double v : p.radius) r = std::max(r, v);
   return r > 0.0 ? 2.0 * r : fallback;
+}
+
+GasGridSpec gas_grid(const Scene& s) {
+  GasGridSpec g;
+  g.nx = s.gas.cells_x;
+  g.ny = s.gas.cells_y;
+  g.width_m = s.domain.width;
+  g.height_m = s.domain.height;
+  for (int side = 0; side < 4; ++side) {
+    switch (s.domain.sides[side]) {
+      case BoundaryKind::wall: g.sides[side] = {GasBoundaryKind::no_slip, 0.0}; break;
+      case BoundaryKind::periodic: g.sides[side] = {GasBoundaryKind::periodic, 0.0}; break;
+      case BoundaryKind::inflow: g.sides[side] = {GasBoundaryKind::inflow, s.gas.inflow_velocity_m_s}; break;
+      case BoundaryKind::outflow: g.sides[side] = {GasBoundaryKind::outflow, 0.0}; break;
+    }
+  }
+  return g;
 }
 
 bool spins_can_change(const Scene& s) {
@@ -56,6 +75,14 @@ Simulation::Simulation(const Scene& scene, ParticleArrays initial)
     : scene_(scene),
       particles_(std::move(initial)),
       driver_(particles_, driver_settings(scene_, particles_)) {
+  if (scene_.gas.enabled) {
+    gas_ = std::make_unique<GasSolver>(gas_grid(scene_), scene_.gas.properties, scene_.gas.solver);
+    // Start from the particles' void fraction and, where gas enters at the bottom, the
+    // inlet's plug flow.
+    compute_void_fraction(particles_, scene_.forces.porosity, *gas_);
+    const bool bottom_inflow = scene_.domain.side(Side::bottom) == BoundaryKind::inflow;
+    gas_->initialize({0.0, bottom_inflow ? scene_.gas.inflow_velocity_m_s : 0.0});
+  }
   build_stages();
 }
 
@@ -65,7 +92,12 @@ void Simulation::build_stages() {
   auto add = [&](StageKind kind, const char* name) {
     stages_.push_back({kind, profile_.add_stage(name)});
   };
-  if (scene_.gravity_m_s2.x != 0.0 || scene_.gravity_m_s2.y != 0.0)
+  if (gas_) {
+    add(StageKind::void_fraction, "void_fraction");
+    add(StageKind::gas_solve, "gas_solve");
+  }
+  const bool drag = gas_ && scene_.forces.drag;
+  if (drag || scene_.gravity_m_s2.x != 0.0 || scene_.gravity_m_s2.y != 0.0)
     add(StageKind::external_forces, "external_forces");
   add(StageKind::free_flight, "free_flight");
   if (scene_.domain.has_outflow()) add(StageKind::outflow, "outflow");
@@ -76,6 +108,10 @@ void Simulation::step() {
   for (const Stage& s : stages_) {
     StageTimer timer(profile_, s.profile_slot);
     switch (s.kind) {
+      case StageKind::void_fraction:
+        compute_void_fraction(particles_, scene_.forces.porosity, *gas_);
+        break;
+      case StageKind::gas_solve: gas_report_ = gas_->step(scene_.dt_s, scene_.gravity_m_s2); break;
       case StageKind::external_forces: apply_external_forces(); break;
       case StageKind::free_flight: driver_.advance_to(t_end); break;
       case StageKind::outflow: remove_outflow(); break;
@@ -100,7 +136,31 @@ void Simulation::apply_external_forces() {
     vx[i] += gx;
     vy[i] += gy;
   }
+  if (gas_ && scene_.forces.drag) apply_gas_forces();
   if (n > 0) driver_.invalidate();
+}
+
+void Simulation::apply_gas_forces() {
+  // MODEL.md 4, Eq. 1 with Eq. 2: explicit first order, the gas velocity interpolated to
+  // each particle (MODEL.md 6) and eps of the particle's gas cell. The reaction goes back
+  // to the same nodes (two-way coupling) and drives the next gas step.
+  GasSolver& gas = *gas_;
+  gas.source_x().fill(0.0);
+  gas.source_y().fill(0.0);
+  const GasState state{scene_.gas.properties.density(), scene_.gas.properties.viscosity_pa_s};
+  const Field2D& eps = gas.void_fraction();
+  const int nx = gas.grid().nx, ny = gas.grid().ny;
+  const double dt = scene_.dt_s;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const double x = particles_.x[i], y = particles_.y[i];
+    const int ci = std::clamp(static_cast<int>(std::floor(x / gas.dx())), 0, nx - 1);
+    const int cj = std::clamp(static_cast<int>(std::floor(y / gas.dy())), 0, ny - 1);
+    const Vec2 slip = interpolate_gas_velocity(gas, x, y) - Vec2{particles_.vx[i], particles_.vy[i]};
+    const Vec2 f = drag_force(slip, eps(ci, cj), 2.0 * particles_.radius[i], state);
+    particles_.vx[i] += dt * f.x / particles_.mass[i];
+    particles_.vy[i] += dt * f.y / particles_.mass[i];
+    if (scene_.forces.two_way) add_reaction(gas, x, y, f, 2.0 * particles_.radius[i]);
+  }
 }
 
 void Simulation::remove_outflow() {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/event_driver.hpp"
+#include "engine/gas_solver.hpp"
 #include "engine/particles.hpp"
 #include "engine/scene.hpp"
 #include "engine/stage_profile.hpp"
@@ -37,18 +38,22 @@ class Simulation {
   const EventCounters& event_counters() const { return driver_.counters(); }
   const EventDriver& driver() const { return driver_; }
   std::uint64_t particles_removed() const { return removed_; }
+  // The gas phase, or nullptr when the scene has none.
+  const GasSolver* gas() const { return gas_.get(); }
+  const GasStepReport& last_gas_report() const { return gas_report_; }
 
   // Live changes, applied from the next step on.
   void set_collision_params(const CollisionParams& particle, const CollisionParams& wall);
 
  private:
-  enum class StageKind { external_forces, free_flight, outflow };
+  enum class StageKind { void_fraction, gas_solve, external_forces, free_flight, outflow };
   struct Stage {
     StageKind kind;
     int profile_slot;
   };
   void build_stages();
   void apply_external_forces();
+  void apply_gas_forces();
   void remove_outflow();
   static EventDriverSettings driver_settings(const Scene& scene, const ParticleArrays& p);
 
@@ -59,6 +64,8 @@ class Simulation {
   std::vector<Stage> stages_;
   std::uint64_t steps_ = 0;
   std::uint64_t removed_ = 0;
+  std::unique_ptr<GasSolver> gas_;
+  GasStepReport gas_report_;
 };
 
 }  // namespace riser

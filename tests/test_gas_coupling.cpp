@@ -1,0 +1,110 @@
+// The gas phase inside a run: stages, one-way settling against Eq. 1, and two-way coupling.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "engine/particle_forces.hpp"
+#include "engine/simulation.hpp"
+#include "scene_builders.hpp"
+
+namespace riser {
+namespace {
+
+Scene settling_scene(bool two_way) {
+  // A tall closed box of still air; one 0.5 mm glass bead released at rest near the top.
+  Scene s = test::walled_box(0.02, 10.0);
+  s.particles.list.push_back({0.01, 9.9, 0.0, 0.0, 0.0});
+  s.gravity_m_s2 = {0.0, -9.81};
+  s.dt_s = 1e-4;
+  s.gas.enabled = true;
+  s.gas.cells_x = 2;
+  s.gas.cells_y = 100;
+  s.forces.two_way = two_way;
+  return s;
+}
+
+TEST(GasCoupling, SceneWithoutGasHasNoGasStages) {
+  Scene s = test::walled_box(0.01, 0.01);
+  test::random_gas(s, 0.1, 0.1);
+  Simulation sim(s);
+  EXPECT_EQ(sim.gas(), nullptr);
+  for (const auto& name : sim.profile().names()) {
+    EXPECT_NE(name, "gas_solve");
+    EXPECT_NE(name, "void_fraction");
+  }
+}
+
+TEST(GasCoupling, SettlingParticleReachesTerminalVelocityAndFollowsEq1) {
+  Simulation sim(settling_scene(false));
+  ASSERT_NE(sim.gas(), nullptr);
+  const GasState air{sim.scene().gas.properties.density(), sim.scene().gas.properties.viscosity_pa_s};
+  const double d = 5e-4, rho_p = 2620.0, g = 9.81;
+  const double m = rho_p * std::numbers::pi * d * d * d / 6.0;
+  const double vt = terminal_velocity(d, rho_p, g, air);
+  // Eq. 1 in still gas, m dv/dt = -m g + F_drag(-v), by RK4 with a fine step.
+  auto accel = [&](double v) { return -g + drag_force({0.0, -v}, 1.0, d, air).y / m; };
+  double v_ode = 0.0;
+  const double h = 1e-5;
+  double t_ode = 0.0;
+  double worst = 0.0;
+  while (sim.time() < 2.5) {
+    sim.step();
+    while (t_ode < sim.time() - 1e-12) {
+      const double k1 = accel(v_ode), k2 = accel(v_ode + 0.5 * h * k1), k3 = accel(v_ode + 0.5 * h * k2),
+                   k4 = accel(v_ode + h * k3);
+      v_ode += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+      t_ode += h;
+    }
+    worst = std::max(worst, std::abs(sim.particles().vy[0] - v_ode));
+  }
+  // The explicit force step is first order: its error is about g dt, far below 0.5 % of v_t.
+  EXPECT_LT(worst, 2.0 * g * sim.scene().dt_s + 1e-3 * vt);
+  EXPECT_NEAR(-sim.particles().vy[0], vt, 0.005 * vt);
+  EXPECT_NEAR(vt, 3.58, 0.02);
+  for (const char* stage : {"void_fraction", "gas_solve", "external_forces", "free_flight"}) {
+    bool found = false;
+    for (const auto& name : sim.profile().names()) found = found || name == stage;
+    EXPECT_TRUE(found) << stage;
+  }
+}
+
+TEST(GasCoupling, TwoWayCouplingHandsTheParticlesMomentumToTheGas) {
+  // Without gravity, a cloud of particles moving sideways through still gas in a periodic
+  // box: drag slows them and the gas picks up what they lose.
+  Scene s = test::periodic_box(0.02, 0.02);
+  RandomPlacement rp;
+  rp.area_fraction = 0.05;
+  rp.mean_velocity = {1.0, 0.0};
+  s.particles.random = rp;
+  s.dt_s = 1e-4;
+  s.gas.enabled = true;
+  s.gas.cells_x = 4;
+  s.gas.cells_y = 4;
+  Simulation sim(s);
+  const double depth = s.particles.diameter_m;
+  auto momenta = [&] {
+    double particles = 0.0;
+    for (std::size_t i = 0; i < sim.particles().size(); ++i) particles += sim.particles().mass[i] * sim.particles().vx[i];
+    const GasSolver& gas = *sim.gas();
+    double gas_momentum = 0.0;
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i)
+        gas_momentum += 0.5 * (gas.void_fraction()(i - 1, j) * gas.density()(i - 1, j) +
+                               gas.void_fraction()(i, j) * gas.density()(i, j)) *
+                        gas.u()(i, j) * gas.dx() * gas.dy() * depth;
+    return std::pair{particles, gas_momentum};
+  };
+  const auto [p0, g0] = momenta();
+  for (int k = 0; k < 200; ++k) sim.step();
+  const auto [p1, g1] = momenta();
+  EXPECT_LT(p1, p0);                        // the particles slowed down
+  EXPECT_GT(g1, g0);                        // the gas sped up
+  // Collisions conserve momentum and the periodic gas loses none to walls: the total is kept
+  // up to the one-step lag of the explicit coupling (the last step's reaction is pending).
+  const double lag = std::abs(p1 - p0) / 200.0 * 2.0;
+  EXPECT_NEAR(p1 + g1, p0 + g0, lag + 1e-3 * std::abs(p1 - p0));
+}
+
+}  // namespace
+}  // namespace riser
