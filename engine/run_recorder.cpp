@@ -107,6 +107,12 @@ void RunRecorder::finish(const Simulation& sim, double wall_time_s) {
   j["momentum"] = {em.momentum.x, em.momentum.y};
   j["granular_temperature_m2_s2"] = em.temperature_m2_s2;
   j["neighbour_cell_m"] = {sim.driver().grid().cell_width(), sim.driver().grid().cell_height()};
+  if (const GasSolver* gas = sim.gas()) {
+    j["gas"] = {{"cells", {gas->grid().nx, gas->grid().ny}},
+                {"mass_per_depth_kg_m", gas->mass_per_depth()},
+                {"last_solver_residual", sim.last_gas_report().solver_residual},
+                {"last_continuity_residual", sim.last_gas_report().continuity_residual}};
+  }
   write_file_atomically(dir_ / "summary.json", j.dump(2) + "\n");
 }
 

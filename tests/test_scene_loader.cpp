@@ -192,6 +192,29 @@ TEST(SceneLoader, OverridesApplyAndAreValidatedLikeTheFile) {
   EXPECT_NE(msg.find("'collision.e' is not a table"), std::string::npos) << msg;
 }
 
+TEST(SceneLoader, GasAndForcesTables) {
+  const std::string gas = std::string(kGood) +
+                          "[gas]\ninflow_velocity = 5.0\ncells_x = 8\ncells_y = 20\n"
+                          "[forces]\ntwo_way = false\nporosity_model = \"two_d\"\n";
+  const Scene s = parse_scene(gas, "scene.toml", ".");
+  EXPECT_TRUE(s.gas.enabled);
+  EXPECT_DOUBLE_EQ(s.gas.inflow_velocity_m_s, 5.0);
+  EXPECT_EQ(s.gas.cells_x, 8);
+  EXPECT_FALSE(s.forces.two_way);
+  EXPECT_EQ(s.forces.porosity, PorosityModel::two_d);
+  EXPECT_NEAR(s.gas.properties.density(), 1.426, 0.002);
+
+  std::string msg = problems_of(std::string(kGood) + "[gas]\ncells_x = 0\n");
+  EXPECT_NE(msg.find("scene.toml:27:"), std::string::npos) << msg;  // the cells_x line
+  EXPECT_NE(msg.find("gas.cells_x"), std::string::npos) << msg;
+  msg = problems_of(std::string(kGood) + "[forces]\ndrag = \"yes\"\n");
+  EXPECT_NE(msg.find("forces.drag: expected true or false"), std::string::npos) << msg;
+  msg = problems_of(std::string(kGood) + "[forces]\nshear_lift = true\n");
+  EXPECT_NE(msg.find("forces.shear_lift: unknown key"), std::string::npos) << msg;
+  msg = problems_of(std::string(kGood) + "[gas]\ntolerance = 0.0\n");
+  EXPECT_NE(msg.find("gas.tolerance"), std::string::npos) << msg;
+}
+
 TEST(SceneLoader, AllPresetsLoad) {
   for (const auto& entry : std::filesystem::directory_iterator(RISER_PRESETS_DIR)) {
     if (entry.path().extension() != ".toml") continue;
