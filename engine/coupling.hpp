@@ -28,6 +28,15 @@ NodeWeights v_node_weights(const GasGridSpec& grid, double x, double y);
 // The gas velocity at (x, y).
 Vec2 interpolate_gas_velocity(const GasSolver& gas, double x, double y);
 
+// The velocity gradients the lift forces and the torque need at (x, y), from the
+// derivatives of the same bilinear interpolation: d u_y / dx (the shear of Eq. 5) and the
+// vorticity (curl u)_z = d u_y/dx - d u_x/dy (Eq. 7).
+struct GasGradients {
+  double dvdx = 0.0;
+  double vorticity = 0.0;
+};
+GasGradients gas_gradients(const GasSolver& gas, double x, double y);
+
 // Adds the reaction of a force F (N) exerted by the gas on a particle at (x, y) to the gas
 // momentum source: -F w / (dx dy D) on each node, D the slab depth (MODEL.md 1).
 // Shares that fall on prescribed-velocity boundary faces stay in the field (so the sums

@@ -62,6 +62,10 @@ struct GasSpec {
 // Forces of the gas on the particles (MODEL.md 4, 6).
 struct ForceSpec {
   bool drag = true;
+  bool shear_lift = false;    // Eq. 5
+  bool magnus_lift = false;   // Eqs. 6-7
+  bool fluid_torque = false;  // Eq. 8
+  bool needs_gradients() const { return shear_lift || magnus_lift || fluid_torque; }
   bool two_way = true;  // false: the gas does not feel the particles' reaction
   PorosityModel porosity = PorosityModel::hoomans3d;
 };

@@ -645,6 +645,9 @@ Scene build_scene(toml::table& root, const std::string& source_name,
     TableReader r(*t, "forces", problems);
     s.forces.drag = r.flag("drag", true);
     s.forces.two_way = r.flag("two_way", true);
+    s.forces.shear_lift = r.flag("shear_lift", false);
+    s.forces.magnus_lift = r.flag("magnus_lift", false);
+    s.forces.fluid_torque = r.flag("fluid_torque", false);
     s.forces.porosity = r.choice("porosity_model", PorosityModel::hoomans3d,
                                  {{"hoomans3d", PorosityModel::hoomans3d}, {"two_d", PorosityModel::two_d}});
     r.finish();

@@ -45,7 +45,8 @@ GasGridSpec gas_grid(const Scene& s) {
 }
 
 bool spins_can_change(const Scene& s) {
-  return s.particle_collision.mu > 0.0 || s.wall_collision.mu > 0.0;
+  return s.particle_collision.mu > 0.0 || s.wall_collision.mu > 0.0 ||
+         (s.gas.enabled && s.forces.fluid_torque);
 }
 
 }  // namespace
@@ -96,7 +97,7 @@ void Simulation::build_stages() {
     add(StageKind::void_fraction, "void_fraction");
     add(StageKind::gas_solve, "gas_solve");
   }
-  const bool drag = gas_ && scene_.forces.drag;
+  const bool drag = gas_ && (scene_.forces.drag || scene_.forces.needs_gradients());
   if (drag || scene_.gravity_m_s2.x != 0.0 || scene_.gravity_m_s2.y != 0.0)
     add(StageKind::external_forces, "external_forces");
   add(StageKind::free_flight, "free_flight");
@@ -136,12 +137,12 @@ void Simulation::apply_external_forces() {
     vx[i] += gx;
     vy[i] += gy;
   }
-  if (gas_ && scene_.forces.drag) apply_gas_forces();
+  if (gas_ && (scene_.forces.drag || scene_.forces.needs_gradients())) apply_gas_forces();
   if (n > 0) driver_.invalidate();
 }
 
 void Simulation::apply_gas_forces() {
-  // MODEL.md 4, Eq. 1 with Eq. 2: explicit first order, the gas velocity interpolated to
+  // MODEL.md 4, Eq. 1 with Eqs. 2, 5, 6 and 8: explicit first order, the gas velocity interpolated to
   // each particle (MODEL.md 6) and eps of the particle's gas cell. The reaction goes back
   // to the same nodes (two-way coupling) and drives the next gas step.
   GasSolver& gas = *gas_;
@@ -151,15 +152,27 @@ void Simulation::apply_gas_forces() {
   const Field2D& eps = gas.void_fraction();
   const int nx = gas.grid().nx, ny = gas.grid().ny;
   const double dt = scene_.dt_s;
+  const ForceSpec& forces = scene_.forces;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     const double x = particles_.x[i], y = particles_.y[i];
     const int ci = std::clamp(static_cast<int>(std::floor(x / gas.dx())), 0, nx - 1);
     const int cj = std::clamp(static_cast<int>(std::floor(y / gas.dy())), 0, ny - 1);
+    const double d = 2.0 * particles_.radius[i], e = eps(ci, cj);
     const Vec2 slip = interpolate_gas_velocity(gas, x, y) - Vec2{particles_.vx[i], particles_.vy[i]};
-    const Vec2 f = drag_force(slip, eps(ci, cj), 2.0 * particles_.radius[i], state);
+    Vec2 f = scene_.forces.drag ? drag_force(slip, e, d, state) : Vec2{};
+    if (forces.needs_gradients()) {
+      // Gradients only when a lift force or the torque is on (issue 3: skip what is unused).
+      const GasGradients grad = gas_gradients(gas, x, y);
+      // Eq. 7: omega_r = omega - (1/2) curl u.
+      const double omega_r = particles_.omega[i] - 0.5 * grad.vorticity;
+      if (forces.shear_lift) f += shear_lift_force(slip, grad.dvdx, e, d, state);
+      if (forces.magnus_lift) f += magnus_force(slip, omega_r, e, d, state);
+      if (forces.fluid_torque)
+        particles_.omega[i] += dt * fluid_torque(omega_r, d, state) / particles_.inertia[i];
+    }
     particles_.vx[i] += dt * f.x / particles_.mass[i];
     particles_.vy[i] += dt * f.y / particles_.mass[i];
-    if (scene_.forces.two_way) add_reaction(gas, x, y, f, 2.0 * particles_.radius[i]);
+    if (scene_.forces.two_way) add_reaction(gas, x, y, f, d);
   }
 }
 

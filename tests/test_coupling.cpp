@@ -57,6 +57,10 @@ TEST(Coupling, InterpolationIsExactForALinearField) {
     const Vec2 w = interpolate_gas_velocity(gas, x, y);
     EXPECT_NEAR(w.x, 1.0 + 20.0 * x - 3.0 * y, 1e-12);
     EXPECT_NEAR(w.y, -2.0 + 7.0 * x + 11.0 * y, 1e-12);
+    // d u_y/dx = 7 and curl u = d u_y/dx - d u_x/dy = 7 + 3, exactly.
+    const GasGradients grad = gas_gradients(gas, x, y);
+    EXPECT_NEAR(grad.dvdx, 7.0, 1e-9);
+    EXPECT_NEAR(grad.vorticity, 10.0, 1e-9);
   }
 }
 

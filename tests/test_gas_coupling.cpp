@@ -106,5 +106,40 @@ TEST(GasCoupling, TwoWayCouplingHandsTheParticlesMomentumToTheGas) {
   EXPECT_NEAR(p1 + g1, p0 + g0, lag + 1e-3 * std::abs(p1 - p0));
 }
 
+TEST(GasCoupling, SpinningParticleInStillGasSpinsDownAsEq8) {
+  // Creeping range (Re_omega = 0.25): omega(t) = omega0 exp(-pi mu d^3 t / I).
+  Scene s = test::walled_box(0.02, 0.02);
+  s.particles.list.push_back({0.01, 0.01, 0.0, 0.0, 50.0});
+  s.dt_s = 1e-3;
+  s.gas.enabled = true;
+  s.gas.cells_x = s.gas.cells_y = 4;
+  s.forces.fluid_torque = true;
+  Simulation sim(s);
+  EXPECT_TRUE(sim.driver().settings().spin);  // torque makes spins live without friction
+  const double d = 5e-4, mu = s.gas.properties.viscosity_pa_s;
+  const double inertia = sim.particles().inertia[0];
+  const double rate = std::numbers::pi * mu * d * d * d / inertia;
+  while (sim.time() < 1.0 / rate) sim.step();
+  const double exact = 50.0 * std::exp(-rate * sim.time());
+  // Explicit Euler: relative error about rate dt / 2 per e-folding.
+  EXPECT_NEAR(sim.particles().omega[0] / exact, 1.0, rate * s.dt_s);
+}
+
+TEST(GasCoupling, MagnusLiftPushesAFallingSpinningParticleSideways) {
+  // Falling through still air, the slip w = u - v points up; with counter-clockwise spin
+  // Eq. 6 pushes along w x omega: +x. Clockwise: -x. Without the toggle: straight down.
+  auto drift = [](double omega, bool magnus) {
+    Scene s = settling_scene(false);
+    s.particles.list[0].omega = omega;
+    s.forces.magnus_lift = magnus;
+    Simulation sim(s);
+    while (sim.time() < 0.2) sim.step();
+    return sim.particles().vx[0];
+  };
+  EXPECT_GT(drift(2000.0, true), 1e-4);
+  EXPECT_LT(drift(-2000.0, true), -1e-4);
+  EXPECT_LT(std::abs(drift(2000.0, false)), 1e-9);  // round-off of the still gas only
+}
+
 }  // namespace
 }  // namespace riser
