@@ -32,6 +32,40 @@ std::string particles_csv(const ParticleArrays& p) {
   return out;
 }
 
+std::string gas_fields_csv(const GasSolver& gas) {
+  std::string out = "i,j,x,y,eps,u,v,p\n";
+  const auto& g = gas.grid();
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i)
+      out += fmt::format("{},{},{},{},{},{},{},{}\n", i, j, (i + 0.5) * gas.dx(), (j + 0.5) * gas.dy(),
+                         gas.void_fraction()(i, j), 0.5 * (gas.u()(i, j) + gas.u()(i + 1, j)),
+                         0.5 * (gas.v()(i, j) + gas.v()(i, j + 1)), gas.pressure()(i, j));
+  return out;
+}
+
+SectionReading read_section(const GasSolver& gas, double y_low, double y_high) {
+  // Pressure at a height: linear between the two rows of cell centres around it.
+  const auto& g = gas.grid();
+  auto row_pressure = [&](double y) {
+    const double s = std::clamp(y / gas.dy() - 0.5, 0.0, g.ny - 1.0);
+    const int j = std::min(static_cast<int>(s), g.ny - 2 < 0 ? 0 : g.ny - 2);
+    const double f = g.ny > 1 ? s - j : 0.0;
+    double sum = 0.0;
+    for (int i = 0; i < g.nx; ++i)
+      sum += (1 - f) * gas.pressure()(i, j) + f * gas.pressure()(i, std::min(j + 1, g.ny - 1));
+    return sum / g.nx;
+  };
+  SectionReading r;
+  r.pressure_drop_pa = row_pressure(y_low) - row_pressure(y_high);
+  const int j0 = std::clamp(static_cast<int>(y_low / gas.dy()), 0, g.ny - 1);
+  const int j1 = std::clamp(static_cast<int>(y_high / gas.dy()), j0, g.ny - 1);
+  double solids = 0.0;
+  for (int j = j0; j <= j1; ++j)
+    for (int i = 0; i < g.nx; ++i) solids += 1.0 - gas.void_fraction()(i, j);
+  r.solids_fraction = solids / ((j1 - j0 + 1) * g.nx);
+  return r;
+}
+
 RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir_(std::move(dir)) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
@@ -39,18 +73,27 @@ RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir
   const Scene& s = sim.scene();
   row_every_steps_ = steps_per(s.output.interval_s, s.dt_s);
   snapshot_every_steps_ = steps_per(s.output.particles_interval_s, s.dt_s);
+  gas_every_steps_ = steps_per(s.output.gas_interval_s, s.dt_s);
   timeseries_ =
       "time_s,particles,kinetic_translational_j,kinetic_rotational_j,"
       "granular_temperature_m2_s2,momentum_x_kg_m_s,momentum_y_kg_m_s,collisions_pp,"
-      "collisions_pw,collapse_remedies,particles_removed\n";
+      "collisions_pw,collapse_remedies,particles_removed";
+  if (sim.gas()) timeseries_ += ",pressure_drop_pa,solids_fraction,gas_solver_residual";
+  timeseries_ += "\n";
   record_row(sim);
   if (snapshot_every_steps_ > 0) write_snapshot(sim);
+  if (gas_every_steps_ > 0 && sim.gas()) write_gas_fields(sim);
+}
+
+void RunRecorder::write_gas_fields(const Simulation& sim) {
+  write_file_atomically(dir_ / fmt::format("gas_{:05d}.csv", gas_snapshots_++), gas_fields_csv(*sim.gas()));
 }
 
 void RunRecorder::after_step(const Simulation& sim) {
   const std::uint64_t step = sim.steps();
   if (row_every_steps_ > 0 && step % row_every_steps_ == 0) record_row(sim);
   if (snapshot_every_steps_ > 0 && step % snapshot_every_steps_ == 0) write_snapshot(sim);
+  if (gas_every_steps_ > 0 && sim.gas() && step % gas_every_steps_ == 0) write_gas_fields(sim);
 }
 
 void RunRecorder::record_row(const Simulation& sim) {
@@ -58,10 +101,19 @@ void RunRecorder::record_row(const Simulation& sim) {
   last_row_step_ = sim.steps();
   const EnergyMomentum em = measure_energy_momentum(sim.particles());
   const EventCounters& c = sim.event_counters();
-  timeseries_ += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", sim.time(), sim.particles().size(),
+  timeseries_ += fmt::format("{},{},{},{},{},{},{},{},{},{},{}", sim.time(), sim.particles().size(),
                              em.translational_j, em.rotational_j, em.temperature_m2_s2,
                              em.momentum.x, em.momentum.y, c.collisions_pp, c.collisions_pw,
                              c.collapse_remedies, sim.particles_removed());
+  if (const GasSolver* gas = sim.gas()) {
+    const Scene& s = sim.scene();
+    const auto probes = s.output.pressure_probes.value_or(
+        std::array<double, 2>{0.1 * s.domain.height, 0.9 * s.domain.height});
+    const SectionReading r = read_section(*gas, probes[0], probes[1]);
+    timeseries_ += fmt::format(",{},{},{}", r.pressure_drop_pa, r.solids_fraction,
+                               sim.last_gas_report().solver_residual);
+  }
+  timeseries_ += "\n";
 }
 
 void RunRecorder::write_timeseries() const {
@@ -77,6 +129,7 @@ void RunRecorder::finish(const Simulation& sim, double wall_time_s) {
   record_row(sim);
   write_timeseries();
   write_file_atomically(dir_ / "particles.csv", particles_csv(sim.particles()));
+  if (sim.gas()) write_file_atomically(dir_ / "gas.csv", gas_fields_csv(*sim.gas()));
 
   const EnergyMomentum em = measure_energy_momentum(sim.particles());
   const EventCounters& c = sim.event_counters();

@@ -25,10 +25,13 @@ class RunRecorder {
   void record_row(const Simulation& sim);
   void write_timeseries() const;
   void write_snapshot(const Simulation& sim);
+  void write_gas_fields(const Simulation& sim);
 
   std::filesystem::path dir_;
   std::uint64_t row_every_steps_ = 0;       // 0: first and last only
   std::uint64_t snapshot_every_steps_ = 0;  // 0: none
+  std::uint64_t gas_every_steps_ = 0;       // 0: the final field only
+  int gas_snapshots_ = 0;
   std::uint64_t last_row_step_ = ~0ULL;
   int snapshots_ = 0;
   std::string timeseries_;
@@ -36,5 +39,16 @@ class RunRecorder {
 
 // particles.csv text: id, x, y, vx, vy, omega (round-trip precision).
 std::string particles_csv(const ParticleArrays& p);
+
+// Gas fields at cell centres: i, j, x, y, eps, u, v (velocities averaged from the faces), p.
+std::string gas_fields_csv(const GasSolver& gas);
+
+// The row-averaged pressure difference p(y_low) - p(y_high) (Pa) and the mean solids
+// fraction 1 - eps of the cells between the two heights.
+struct SectionReading {
+  double pressure_drop_pa = 0.0;
+  double solids_fraction = 0.0;
+};
+SectionReading read_section(const GasSolver& gas, double y_low, double y_high);
 
 }  // namespace riser

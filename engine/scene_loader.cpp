@@ -599,13 +599,23 @@ Scene build_scene(toml::table& root, const std::string& source_name,
     TableReader r(*t, "output", problems);
     s.output.interval_s = *r.real("interval", 0.0, kNonNegative);
     s.output.particles_interval_s = *r.real("particles_interval", 0.0, kNonNegative);
+    s.output.gas_interval_s = *r.real("gas_interval", 0.0, kNonNegative);
+    if (auto probes = r.numbers<2>("pressure_probes")) {
+      if ((*probes)[0] >= (*probes)[1] || (*probes)[0] < 0.0)
+        problems.add(t->get("pressure_probes")->source(), "output.pressure_probes",
+                     "expected [y_low, y_high] with 0 <= y_low < y_high");
+      else
+        s.output.pressure_probes = *probes;
+    }
     if (auto dir = r.string("dir", std::string{}); dir && !dir->empty()) {
       s.output.dir = *dir;
       if (s.output.dir.is_relative()) s.output.dir = base_dir / s.output.dir;
     }
-    for (const char* k : {"interval", "particles_interval"}) {
-      const double v = std::string_view(k) == "interval" ? s.output.interval_s
-                                                         : s.output.particles_interval_s;
+    for (const char* k : {"interval", "particles_interval", "gas_interval"}) {
+      const std::string_view key(k);
+      const double v = key == "interval"             ? s.output.interval_s
+                       : key == "particles_interval" ? s.output.particles_interval_s
+                                                     : s.output.gas_interval_s;
       if (v > 0.0 && v < s.dt_s * (1.0 - 1e-9))
         problems.add(t->get(k)->source(), r.full(k),
                      fmt::format("{:g} s is shorter than time.dt = {:g} s", v, s.dt_s));
@@ -678,6 +688,9 @@ Scene build_scene(toml::table& root, const std::string& source_name,
             g[0], g[1], g[2], g[3]));
     }
     check_explicit_particles(s, origins, problems);
+    if (s.output.pressure_probes && (*s.output.pressure_probes)[1] > s.domain.height)
+      problems.add_plain(fmt::format("output.pressure_probes: {:g} m is above the domain (height {:g} m)",
+                                     (*s.output.pressure_probes)[1], s.domain.height));
   }
   if (!problems.empty()) throw SceneError(problems.take());
   return s;

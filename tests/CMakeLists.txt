@@ -24,7 +24,8 @@ gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
 add_executable(cli_tests test_cli.cpp)
 target_link_libraries(cli_tests PRIVATE riser_options GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE RISER_CLI="$<TARGET_FILE:riser>"
-                                             RISER_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
+                                             RISER_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets"
+                                             RISER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 add_dependencies(cli_tests riser)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 

@@ -131,6 +131,24 @@ TEST(Cli, ParticleSnapshotsAtIntervals) {
   }
 }
 
+TEST(Cli, RiserSectionWithGasRunsAndWritesGasOutputs) {
+  const auto dir = temp_dir("gas");
+  const auto r = riser("run " + std::string(RISER_TEST_DATA_DIR) + "/mini-riser.toml -q --out " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"gas.csv", "gas_00000.csv", "gas_00001.csv", "gas_00002.csv"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  std::ifstream ts(dir / "timeseries.csv");
+  std::string header;
+  std::getline(ts, header);
+  EXPECT_NE(header.find("pressure_drop_pa"), std::string::npos) << header;
+  EXPECT_NE(header.find("solids_fraction"), std::string::npos) << header;
+  std::ifstream in(dir / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  for (const char* stage : {"void_fraction", "gas_solve", "external_forces", "free_flight", "outflow"})
+    EXPECT_TRUE(j["stage_profile"].contains(stage)) << stage;
+  EXPECT_LT(j["gas"]["last_solver_residual"].get<double>(), 1e-8);
+}
+
 TEST(Cli, CheckValidatesWithoutRunning) {
   auto r = riser("check " + kPreset);
   EXPECT_EQ(r.status, 0);

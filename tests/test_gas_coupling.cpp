@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "engine/particle_forces.hpp"
+#include "engine/run_recorder.hpp"
 #include "engine/simulation.hpp"
 #include "scene_builders.hpp"
 
@@ -104,6 +105,24 @@ TEST(GasCoupling, TwoWayCouplingHandsTheParticlesMomentumToTheGas) {
   // up to the one-step lag of the explicit coupling (the last step's reaction is pending).
   const double lag = std::abs(p1 - p0) / 200.0 * 2.0;
   EXPECT_NEAR(p1 + g1, p0 + g0, lag + 1e-3 * std::abs(p1 - p0));
+}
+
+TEST(GasCoupling, HydrostaticColumnReadsRhoGDeltaH) {
+  // A closed box of air at rest under gravity: the section reading is the hydrostatic head.
+  Scene s = test::walled_box(0.02, 0.2);
+  s.gravity_m_s2 = {0.0, -9.81};
+  s.particles.list.push_back({0.01, 0.19, 0.0, 0.0, 0.0});
+  s.dt_s = 1e-4;
+  s.gas.enabled = true;
+  s.gas.cells_x = 4;
+  s.gas.cells_y = 40;
+  s.forces.two_way = false;
+  Simulation sim(s);
+  for (int k = 0; k < 200; ++k) sim.step();
+  const SectionReading r = read_section(*sim.gas(), 0.05, 0.15);
+  const double rho = s.gas.properties.density();
+  EXPECT_NEAR(r.pressure_drop_pa, rho * 9.81 * 0.1, 0.01 * rho * 9.81 * 0.1);
+  EXPECT_NEAR(r.solids_fraction, 0.0, 1e-15);  // the bead is above the section
 }
 
 TEST(GasCoupling, SpinningParticleInStillGasSpinsDownAsEq8) {
