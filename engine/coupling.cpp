@@ -8,11 +8,19 @@ namespace {
 
 bool periodic_x(const GasGridSpec& g) { return g.sides[0].kind == GasBoundaryKind::periodic; }
 
+// Faces normal to a side whose velocity the solver prescribes (walls, inflow) never
+// receive a momentum source; a node there is replaced by its interior neighbour, so that
+// the whole reaction reaches the gas.
+bool prescribed(const GasGridSpec& g, int side) {
+  const GasBoundaryKind k = g.sides[side].kind;
+  return k != GasBoundaryKind::periodic && k != GasBoundaryKind::outflow;
+}
+
 // Bilinear weights on a lattice of nodes at (x0 + a hx, y0 + b hy), a in [a_lo, a_hi],
 // b in [b_lo, b_hi]; indices beyond the range are folded onto its ends, or wrapped in a
 // periodic x (period n_wrap).
 NodeWeights lattice_weights(double x, double y, double x0, double y0, double hx, double hy,
-                            int a_lo, int a_hi, int b_lo, int b_hi, int n_wrap) {
+                            int a_lo, int a_hi, int b_lo, int b_hi, int n_wrap, int n_wrap_y) {
   const double s = (x - x0) / hx, t = (y - y0) / hy;
   const int a = static_cast<int>(std::floor(s)), b = static_cast<int>(std::floor(t));
   const double fs = std::clamp(s - a, 0.0, 1.0), ft = std::clamp(t - b, 0.0, 1.0);
@@ -20,7 +28,10 @@ NodeWeights lattice_weights(double x, double y, double x0, double y0, double hx,
     if (n_wrap > 0) return ((k % n_wrap) + n_wrap) % n_wrap;
     return std::clamp(k, a_lo, a_hi);
   };
-  auto fold_b = [&](int k) { return std::clamp(k, b_lo, b_hi); };
+  auto fold_b = [&](int k) {
+    if (n_wrap_y > 0) return ((k % n_wrap_y) + n_wrap_y) % n_wrap_y;
+    return std::clamp(k, b_lo, b_hi);
+  };
   NodeWeights nw;
   const int ia[4] = {a, a + 1, a, a + 1}, jb[4] = {b, b, b + 1, b + 1};
   const double w[4] = {(1 - fs) * (1 - ft), fs * (1 - ft), (1 - fs) * ft, fs * ft};
@@ -36,12 +47,20 @@ NodeWeights lattice_weights(double x, double y, double x0, double y0, double hx,
 
 NodeWeights u_node_weights(const GasGridSpec& g, double x, double y) {
   const double dx = g.width_m / g.nx, dy = g.height_m / g.ny;
-  return lattice_weights(x, y, 0.0, 0.5 * dy, dx, dy, 0, g.nx, 0, g.ny - 1, periodic_x(g) ? g.nx : 0);
+  const int lo = prescribed(g, 0) && g.nx > 1 ? 1 : 0;
+  const int hi = prescribed(g, 1) && g.nx > 1 ? g.nx - 1 : g.nx;
+  const bool periodic_y = g.sides[2].kind == GasBoundaryKind::periodic;
+  return lattice_weights(x, y, 0.0, 0.5 * dy, dx, dy, lo, hi, 0, g.ny - 1, periodic_x(g) ? g.nx : 0,
+                         periodic_y ? g.ny : 0);
 }
 
 NodeWeights v_node_weights(const GasGridSpec& g, double x, double y) {
   const double dx = g.width_m / g.nx, dy = g.height_m / g.ny;
-  return lattice_weights(x, y, 0.5 * dx, 0.0, dx, dy, 0, g.nx - 1, 0, g.ny, periodic_x(g) ? g.nx : 0);
+  const bool periodic_y = g.sides[2].kind == GasBoundaryKind::periodic;
+  const int lo = prescribed(g, 2) && g.ny > 1 ? 1 : 0;
+  const int hi = prescribed(g, 3) && g.ny > 1 ? g.ny - 1 : g.ny;
+  return lattice_weights(x, y, 0.5 * dx, 0.0, dx, dy, 0, g.nx - 1, lo, hi, periodic_x(g) ? g.nx : 0,
+                         periodic_y ? g.ny : 0);
 }
 
 Vec2 interpolate_gas_velocity(const GasSolver& gas, double x, double y) {

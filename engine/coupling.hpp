@@ -14,8 +14,9 @@
 namespace riser {
 
 // Bilinear weights of the four staggered nodes around a point. Weights that would fall on
-// a ghost row or column are folded onto the nearest real node, in interpolation and in
-// reaction alike.
+// a ghost row or column, or on a face whose velocity the solver prescribes (a wall or an
+// inflow, normal to it), are folded onto the nearest node the solver updates, in
+// interpolation and in reaction alike: then the whole reaction reaches the gas.
 struct NodeWeights {
   std::array<int, 4> i{}, j{};
   std::array<double, 4> w{};
@@ -39,8 +40,6 @@ GasGradients gas_gradients(const GasSolver& gas, double x, double y);
 
 // Adds the reaction of a force F (N) exerted by the gas on a particle at (x, y) to the gas
 // momentum source: -F w / (dx dy D) on each node, D the slab depth (MODEL.md 1).
-// Shares that fall on prescribed-velocity boundary faces stay in the field (so the sums
-// balance exactly) but the solver does not apply them: the wall takes that momentum.
 void add_reaction(GasSolver& gas, double x, double y, Vec2 force_n, double slab_depth_m);
 
 // Fills the void fraction at the new time level from the particles (exact disk-cell areas,

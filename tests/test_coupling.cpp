@@ -83,6 +83,13 @@ TEST(Coupling, MomentumGivenToTheGasEqualsMomentumTakenFromParticles) {
     for (int i = 0; i < 16; ++i) sy += gas.source_y()(i, j) * volume;
   EXPECT_NEAR(sx, -total.x, 1e-18);
   EXPECT_NEAR(sy, -total.y, 1e-18);
+  // Nothing lands on faces whose velocity the solver prescribes (side walls, the inlet),
+  // where it would be lost to the gas; the outlet face is solved, so it may take a share.
+  for (int j = 0; j < 40; ++j) {
+    EXPECT_EQ(gas.source_x()(0, j), 0.0);
+    EXPECT_EQ(gas.source_x()(16, j), 0.0);
+  }
+  for (int i = 0; i < 16; ++i) EXPECT_EQ(gas.source_y()(i, 0), 0.0);
 }
 
 TEST(Coupling, VoidFractionConservesSolidArea) {
