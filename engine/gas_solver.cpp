@@ -28,7 +28,10 @@ double face_value(double uu, double u, double d, ConvectionScheme scheme) {
 
 struct GasSolver::PressureSystem {
   Eigen::SparseMatrix<double> matrix;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  // Cells are numbered row by row, so the matrix is banded (bandwidth nx): the natural
+  // ordering keeps the fill inside the band, and a fill-reducing permutation would only
+  // cost time (measured: docs/performance.md).
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt;
   bool analysed = false;
   Field2D eps;  // the void fraction it was built for
   double dt = 0.0;
@@ -290,7 +293,9 @@ GasStepReport GasSolver::correct_pressure(double dt, Field2D& us, Field2D& vs) {
         const double a = dt * eps_f / (h * h);
         if (interior) {
           diag += a;
-          entries.emplace_back(row, id(ni, nj), -a);
+          // Only the lower triangle is read by the factorisation.
+          const int col = id(ni, nj);
+          if (col < row) entries.emplace_back(row, col, -a);
         } else if (outflow) {
           diag += 2.0 * a;  // p' = 0 on the outflow face
         }
@@ -320,11 +325,17 @@ GasStepReport GasSolver::correct_pressure(double dt, Field2D& us, Field2D& vs) {
   // in docs/performance.md). Iterative refinement holds it to the tolerance.
   Eigen::VectorXd pc = system_->ldlt.solve(rhs);
   const double rhs_norm = std::max(rhs.norm(), 1e-300);
-  double residual = (system_->matrix * pc - rhs).norm() / rhs_norm;
+  auto residual_of = [&](const Eigen::VectorXd& x) {
+    const Eigen::VectorXd ax = system_->matrix.selfadjointView<Eigen::Lower>() * x;
+    return Eigen::VectorXd(rhs - ax);
+  };
+  Eigen::VectorXd r = residual_of(pc);
+  double residual = r.norm() / rhs_norm;
   int solves = 1;
   while (residual > settings_.tolerance && solves < 4) {
-    pc += system_->ldlt.solve(rhs - system_->matrix * pc);
-    residual = (system_->matrix * pc - rhs).norm() / rhs_norm;
+    pc += system_->ldlt.solve(r);
+    r = residual_of(pc);
+    residual = r.norm() / rhs_norm;
     ++solves;
   }
 
