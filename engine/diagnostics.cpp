@@ -57,10 +57,8 @@ OverlapReport measure_overlap(const ParticleArrays& p, const Domain& domain) {
     grid.for_each_neighbour_cell(grid.cell_of(i), [&](int cell) {
       for (int j = grid.first(cell); j >= 0; j = grid.next(j)) {
         if (j <= i) continue;
-        double rx = x[i] - x[j], ry = y[i] - y[j];
-        if (domain.periodic_x()) rx -= domain.width * std::nearbyint(rx / domain.width);
-        if (domain.periodic_y()) ry -= domain.height * std::nearbyint(ry / domain.height);
-        const double depth = p.radius[i] + p.radius[j] - std::sqrt(rx * rx + ry * ry);
+        const Vec2 r = domain.minimum_image(x[i] - x[j], y[i] - y[j]);
+        const double depth = p.radius[i] + p.radius[j] - norm(r);
         if (depth > rep.max_depth_m) {
           rep.max_depth_m = depth;
           rep.pair_a = i;

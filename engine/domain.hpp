@@ -1,7 +1,10 @@
 #pragma once
 // The rectangular 2-D domain (MODEL.md 1): x lateral in [0, width], y vertical in [0, height].
 #include <array>
+#include <cmath>
 #include <string_view>
+
+#include "engine/vec2.hpp"
 
 namespace riser {
 
@@ -34,6 +37,12 @@ struct Domain {
     return false;
   }
   double area() const { return width * height; }
+  // The shortest separation between two points: the minimum image on periodic axes.
+  Vec2 minimum_image(double rx, double ry) const {
+    if (periodic_x()) rx -= width * std::nearbyint(rx / width);
+    if (periodic_y()) ry -= height * std::nearbyint(ry / height);
+    return {rx, ry};
+  }
 };
 
 }  // namespace riser

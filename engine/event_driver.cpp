@@ -90,10 +90,8 @@ void EventDriver::rebuild() {
 
   auto pair = [&](int i, int j) {
     const Flight &a = f_[i], &b = f_[j];
-    double rx = a.x - b.x, ry = a.y - b.y;
-    if (dom.periodic_x()) rx -= dom.width * std::nearbyint(rx / dom.width);
-    if (dom.periodic_y()) ry -= dom.height * std::nearbyint(ry / dom.height);
-    const double t = pair_contact_time(rx, ry, a.vx - b.vx, a.vy - b.vy, a.r + b.r);
+    const Vec2 r = dom.minimum_image(a.x - b.x, a.y - b.y);
+    const double t = pair_contact_time(r.x, r.y, a.vx - b.vx, a.vy - b.vy, a.r + b.r);
     if (t < kNever) {
       consider(i, j, now_ + t);
       consider(j, i, now_ + t);
@@ -333,12 +331,8 @@ void EventDriver::collide_pair(int a, int b) {
   bring_to(a, now_);
   bring_to(b, now_);
   Flight &fa = f_[a], &fb = f_[b];
-  const Domain& dom = settings_.domain;
-  double rx = fb.x - fa.x, ry = fb.y - fa.y;
-  if (dom.periodic_x()) rx -= dom.width * std::nearbyint(rx / dom.width);
-  if (dom.periodic_y()) ry -= dom.height * std::nearbyint(ry / dom.height);
-  const double dist = std::sqrt(rx * rx + ry * ry);
-  const Vec2 n{rx / dist, ry / dist};
+  const Vec2 r = settings_.domain.minimum_image(fb.x - fa.x, fb.y - fa.y);
+  const Vec2 n = r / norm(r);
 
   SphereState sa{{fa.vx, fa.vy}, p_.omega[a], fa.r, p_.mass[a], p_.inertia[a]};
   SphereState sb{{fb.vx, fb.vy}, p_.omega[b], fb.r, p_.mass[b], p_.inertia[b]};

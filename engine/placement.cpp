@@ -61,10 +61,8 @@ class PlacementHash {
         if (dom_.periodic_y()) jy = (jy + ny_) % ny_;
         if (jx < 0 || jy < 0 || jx >= nx_ || jy >= ny_) continue;
         for (const auto& q : cells_[jy * nx_ + jx]) {
-          double rx = x - q.first, ry = y - q.second;
-          if (dom_.periodic_x()) rx -= dom_.width * std::nearbyint(rx / dom_.width);
-          if (dom_.periodic_y()) ry -= dom_.height * std::nearbyint(ry / dom_.height);
-          if (rx * rx + ry * ry < diameter_ * diameter_) return false;
+          const Vec2 r = dom_.minimum_image(x - q.first, y - q.second);
+          if (dot(r, r) < diameter_ * diameter_) return false;
         }
       }
     }

@@ -504,10 +504,7 @@ void check_explicit_particles(const Scene& s, const std::vector<Origin>& origins
       for (int j = grid.first(cell); j >= 0; j = grid.next(j)) {
         if (j <= i || reported >= 10) continue;
         const InitialParticle& b = s.particles.list[j];
-        double rx = a.x - b.x, ry = a.y - b.y;
-        if (d.periodic_x()) rx -= d.width * std::nearbyint(rx / d.width);
-        if (d.periodic_y()) ry -= d.height * std::nearbyint(ry / d.height);
-        const double dist = std::sqrt(rx * rx + ry * ry);
+        const double dist = norm(d.minimum_image(a.x - b.x, a.y - b.y));
         if (dist < 2.0 * r) {
           ++reported;
           pr.add_plain_raw(fmt::format(
