@@ -125,6 +125,55 @@ TEST(GasCoupling, HydrostaticColumnReadsRhoGDeltaH) {
   EXPECT_NEAR(r.solids_fraction, 0.0, 1e-15);  // the bead is above the section
 }
 
+// A dilute suspension held in the riser gas (MODEL.md 9): inflow just below the terminal
+// velocity keeps 150 beads floating in a 0.02 x 0.3 m column. Once steady, the pressure drop
+// over the column minus that of the same gas without particles (head and wall friction)
+// equals the weight of the solids per unit slab area. The model's -eps grad p in Eq. 10,
+// with no pressure-gradient force in Eq. 1, makes it weight / eps: under 0.2 % here.
+Scene suspension(std::uint64_t count) {
+  Scene s = test::walled_box(0.02, 0.3);
+  s.domain.sides[static_cast<int>(Side::bottom)] = BoundaryKind::inflow;
+  s.domain.sides[static_cast<int>(Side::top)] = BoundaryKind::outflow;
+  RandomPlacement rp;
+  rp.count = count;
+  rp.temperature_m2_s2 = 0.01;
+  s.particles.random = rp;
+  s.seed = 3;
+  s.gravity_m_s2 = {0.0, -9.81};
+  s.particle_collision = s.wall_collision = {0.94, 0.28, 0.0};
+  s.dt_s = 1e-4;
+  s.gas.enabled = true;
+  s.gas.inflow_velocity_m_s = 3.3;
+  s.gas.cells_x = 4;
+  s.gas.cells_y = 60;
+  return s;
+}
+
+double mean_column_pressure_drop(Simulation& sim, double& mean_weight_pa) {
+  const double area = sim.scene().domain.width * sim.scene().particles.diameter_m;
+  double dp = 0.0, weight = 0.0;
+  int samples = 0;
+  while (sim.time() < 1.5) {
+    sim.step();
+    if (sim.time() >= 0.5 && sim.steps() % 20 == 0) {
+      dp += read_section(*sim.gas(), 0.0, sim.scene().domain.height).pressure_drop_pa;
+      for (double m : sim.particles().mass) weight += m * 9.81 / area;
+      ++samples;
+    }
+  }
+  mean_weight_pa = weight / samples;
+  return dp / samples;
+}
+
+TEST(GasCoupling, SuspensionPressureDropEqualsTheWeightOfTheSolids) {
+  Simulation with(suspension(150)), without(suspension(1));
+  double weight = 0.0, weight_one = 0.0;
+  const double dp = mean_column_pressure_drop(with, weight);
+  const double dp_gas = mean_column_pressure_drop(without, weight_one);
+  ASSERT_EQ(with.particles_removed(), 0u);  // the suspension stayed in the column
+  EXPECT_NEAR((dp - dp_gas) / (weight - weight_one), 1.0, 0.03);
+}
+
 TEST(GasCoupling, SpinningParticleInStillGasSpinsDownAsEq8) {
   // Creeping range (Re_omega = 0.25): omega(t) = omega0 exp(-pi mu d^3 t / I).
   Scene s = test::walled_box(0.02, 0.02);
