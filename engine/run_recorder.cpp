@@ -78,7 +78,7 @@ RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir
       "time_s,particles,kinetic_translational_j,kinetic_rotational_j,"
       "granular_temperature_m2_s2,momentum_x_kg_m_s,momentum_y_kg_m_s,collisions_pp,"
       "collisions_pw,collapse_remedies,particles_removed";
-  if (sim.gas()) timeseries_ += ",pressure_drop_pa,solids_fraction,gas_solver_residual";
+  if (sim.gas()) timeseries_ += ",pressure_drop_pa,solids_fraction,solids_holdup_kg_m,gas_solver_residual";
   timeseries_ += "\n";
   record_row(sim);
   if (snapshot_every_steps_ > 0) write_snapshot(sim);
@@ -110,8 +110,9 @@ void RunRecorder::record_row(const Simulation& sim) {
     const auto probes = s.output.pressure_probes.value_or(
         std::array<double, 2>{0.1 * s.domain.height, 0.9 * s.domain.height});
     const SectionReading r = read_section(*gas, probes[0], probes[1]);
-    timeseries_ += fmt::format(",{},{},{}", r.pressure_drop_pa, r.solids_fraction,
-                               sim.last_gas_report().solver_residual);
+    // Hold-up: the solids mass in the domain per unit slab depth, kg/m.
+    timeseries_ += fmt::format(",{},{},{},{}", r.pressure_drop_pa, r.solids_fraction,
+                               em.mass_kg / s.particles.diameter_m, sim.last_gas_report().solver_residual);
   }
   timeseries_ += "\n";
 }

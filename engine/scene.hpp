@@ -60,6 +60,7 @@ struct GasSpec {
   GasProperties properties;      // air at 293 K and 1.2 bar
   double inflow_velocity_m_s = 0.0;  // superficial, through every inflow side
   int cells_x = 16, cells_y = 400;   // 5 mm cells on the paper's 0.08 x 2 m riser
+  GasBoundaryKind walls = GasBoundaryKind::no_slip;  // or free_slip: what "wall" sides are for the gas
   GasSolverSettings solver;
 };
 

@@ -643,6 +643,8 @@ Scene build_scene(toml::table& root, const std::string& source_name,
     g.cells_x = static_cast<int>(*r.integer("cells_x", g.cells_x, 1));
     g.cells_y = static_cast<int>(*r.integer("cells_y", g.cells_y, 1));
     g.solver.tolerance = *r.real("tolerance", g.solver.tolerance, Range{0.0, 1e-2, true, false});
+    g.walls = r.choice("walls", GasBoundaryKind::no_slip,
+                       {{"no_slip", GasBoundaryKind::no_slip}, {"free_slip", GasBoundaryKind::free_slip}});
     g.solver.convection = r.choice("convection", ConvectionScheme::van_leer,
                                    {{"van_leer", ConvectionScheme::van_leer},
                                     {"upwind", ConvectionScheme::upwind}});

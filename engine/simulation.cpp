@@ -35,7 +35,7 @@ GasGridSpec gas_grid(const Scene& s) {
   g.height_m = s.domain.height;
   for (int side = 0; side < 4; ++side) {
     switch (s.domain.sides[side]) {
-      case BoundaryKind::wall: g.sides[side] = {GasBoundaryKind::no_slip, 0.0}; break;
+      case BoundaryKind::wall: g.sides[side] = {s.gas.walls, 0.0}; break;
       case BoundaryKind::periodic: g.sides[side] = {GasBoundaryKind::periodic, 0.0}; break;
       case BoundaryKind::inflow: g.sides[side] = {GasBoundaryKind::inflow, s.gas.inflow_velocity_m_s}; break;
       case BoundaryKind::outflow: g.sides[side] = {GasBoundaryKind::outflow, 0.0}; break;
@@ -97,8 +97,10 @@ void Simulation::build_stages() {
     add(StageKind::void_fraction, "void_fraction");
     add(StageKind::gas_solve, "gas_solve");
   }
-  const bool drag = gas_ && (scene_.forces.drag || scene_.forces.needs_gradients());
-  if (drag || scene_.gravity_m_s2.x != 0.0 || scene_.gravity_m_s2.y != 0.0)
+  // Interpolation, the forces of the gas and their reaction: MODEL.md 3 step 2 with step 1's gas.
+  if (gas_ && (scene_.forces.drag || scene_.forces.needs_gradients()))
+    add(StageKind::gas_forces, "gas_forces");
+  if (scene_.gravity_m_s2.x != 0.0 || scene_.gravity_m_s2.y != 0.0)
     add(StageKind::external_forces, "external_forces");
   add(StageKind::free_flight, "free_flight");
   if (scene_.domain.has_outflow()) add(StageKind::outflow, "outflow");
@@ -113,6 +115,10 @@ void Simulation::step() {
         compute_void_fraction(particles_, scene_.forces.porosity, *gas_);
         break;
       case StageKind::gas_solve: gas_report_ = gas_->step(scene_.dt_s, scene_.gravity_m_s2); break;
+      case StageKind::gas_forces:
+        apply_gas_forces();
+        if (!particles_.empty()) driver_.invalidate();
+        break;
       case StageKind::external_forces: apply_external_forces(); break;
       case StageKind::free_flight: driver_.advance_to(t_end); break;
       case StageKind::outflow: remove_outflow(); break;
@@ -137,7 +143,6 @@ void Simulation::apply_external_forces() {
     vx[i] += gx;
     vy[i] += gy;
   }
-  if (gas_ && (scene_.forces.drag || scene_.forces.needs_gradients())) apply_gas_forces();
   if (n > 0) driver_.invalidate();
 }
 

@@ -46,7 +46,7 @@ class Simulation {
   void set_collision_params(const CollisionParams& particle, const CollisionParams& wall);
 
  private:
-  enum class StageKind { void_fraction, gas_solve, external_forces, free_flight, outflow };
+  enum class StageKind { void_fraction, gas_solve, gas_forces, external_forces, free_flight, outflow };
   struct Stage {
     StageKind kind;
     int profile_slot;

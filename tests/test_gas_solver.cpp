@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <vector>
 #include <numbers>
 
 #include "engine/gas_solver.hpp"
@@ -148,6 +149,27 @@ TEST(GasSolver, RiserInflowLeavesThroughThePressureOutlet) {
   const double head = rho * 9.81 * (grid.height_m - 0.5 * gas.dy());
   EXPECT_GT(p_bottom - air.pressure_pa, head);          // friction adds to the head
   EXPECT_LT(p_bottom - air.pressure_pa, head + 20.0);   // but little at this length
+}
+
+TEST(GasSolver, FreeSlipChannelKeepsThePlugFlowAndNoSlipDoesNot) {
+  auto profile = [](GasBoundaryKind walls) {
+    GasGridSpec grid;
+    grid.nx = 8;
+    grid.ny = 40;
+    grid.width_m = 0.02;
+    grid.height_m = 0.2;
+    grid.sides = {GasSide{walls}, GasSide{walls}, GasSide{K::inflow, 1.0}, GasSide{K::outflow}};
+    GasSolver gas(grid, GasProperties{}, GasSolverSettings{});
+    const double dt = 0.5 * gas.stable_dt();
+    for (double t = 0.0; t < 0.4; t += dt) gas.step(dt, {0.0, 0.0});
+    std::vector<double> v;
+    for (int i = 0; i < grid.nx; ++i) v.push_back(gas.v()(i, 30));
+    return v;
+  };
+  for (double v : profile(K::free_slip)) EXPECT_NEAR(v, 1.0, 1e-6);
+  const auto ns = profile(K::no_slip);
+  EXPECT_GT(ns[4], 1.02);  // the core speeds up as the boundary layers grow
+  EXPECT_LT(ns[0], 0.98);  // and the flow next to the wall slows down
 }
 
 }  // namespace

@@ -194,12 +194,13 @@ TEST(SceneLoader, OverridesApplyAndAreValidatedLikeTheFile) {
 
 TEST(SceneLoader, GasAndForcesTables) {
   const std::string gas = std::string(kGood) +
-                          "[gas]\ninflow_velocity = 5.0\ncells_x = 8\ncells_y = 20\n"
+                          "[gas]\ninflow_velocity = 5.0\ncells_x = 8\ncells_y = 20\nwalls = \"free_slip\"\n"
                           "[forces]\ntwo_way = false\nporosity_model = \"two_d\"\n";
   const Scene s = parse_scene(gas, "scene.toml", ".");
   EXPECT_TRUE(s.gas.enabled);
   EXPECT_DOUBLE_EQ(s.gas.inflow_velocity_m_s, 5.0);
   EXPECT_EQ(s.gas.cells_x, 8);
+  EXPECT_EQ(s.gas.walls, GasBoundaryKind::free_slip);
   EXPECT_FALSE(s.forces.two_way);
   EXPECT_EQ(s.forces.porosity, PorosityModel::two_d);
   EXPECT_NEAR(s.gas.properties.density(), 1.426, 0.002);
