@@ -98,8 +98,10 @@ void Simulation::build_stages() {
     add(StageKind::gas_solve, "gas_solve");
   }
   // Interpolation, the forces of the gas and their reaction: MODEL.md 3 step 2 with step 1's gas.
-  if (gas_ && (scene_.forces.drag || scene_.forces.needs_gradients()))
+  if (gas_ && (scene_.forces.drag || scene_.forces.needs_gradients())) {
     add(StageKind::gas_forces, "gas_forces");
+    if (scene_.forces.two_way) add(StageKind::gas_sources, "gas_sources");
+  }
   if (scene_.gravity_m_s2.x != 0.0 || scene_.gravity_m_s2.y != 0.0)
     add(StageKind::external_forces, "external_forces");
   add(StageKind::free_flight, "free_flight");
@@ -119,6 +121,7 @@ void Simulation::step() {
         apply_gas_forces();
         if (!particles_.empty()) driver_.invalidate();
         break;
+      case StageKind::gas_sources: return_gas_sources(); break;
       case StageKind::external_forces: apply_external_forces(); break;
       case StageKind::free_flight: driver_.advance_to(t_end); break;
       case StageKind::outflow: remove_outflow(); break;
@@ -147,12 +150,11 @@ void Simulation::apply_external_forces() {
 }
 
 void Simulation::apply_gas_forces() {
-  // MODEL.md 4, Eq. 1 with Eqs. 2, 5, 6 and 8: explicit first order, the gas velocity interpolated to
-  // each particle (MODEL.md 6) and eps of the particle's gas cell. The reaction goes back
-  // to the same nodes (two-way coupling) and drives the next gas step.
+  // MODEL.md 4, Eq. 1 with Eqs. 2, 5, 6 and 8: explicit first order, the gas velocity
+  // interpolated to each particle (MODEL.md 6) and eps of the particle's gas cell. The
+  // forces are kept for gas_sources, whose reaction drives the next gas step.
   GasSolver& gas = *gas_;
-  gas.source_x().fill(0.0);
-  gas.source_y().fill(0.0);
+  gas_force_.resize(particles_.size());
   const GasState state{scene_.gas.properties.density(), scene_.gas.properties.viscosity_pa_s};
   const Field2D& eps = gas.void_fraction();
   const int nx = gas.grid().nx, ny = gas.grid().ny;
@@ -177,8 +179,18 @@ void Simulation::apply_gas_forces() {
     }
     particles_.vx[i] += dt * f.x / particles_.mass[i];
     particles_.vy[i] += dt * f.y / particles_.mass[i];
-    if (scene_.forces.two_way) add_reaction(gas, x, y, f, d);
+    gas_force_[i] = f;
   }
+}
+
+void Simulation::return_gas_sources() {
+  // MODEL.md 6: each particle's reaction on the nodes it was interpolated from, with the
+  // same weights (positions have not moved since gas_forces).
+  GasSolver& gas = *gas_;
+  gas.source_x().fill(0.0);
+  gas.source_y().fill(0.0);
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    add_reaction(gas, particles_.x[i], particles_.y[i], gas_force_[i], 2.0 * particles_.radius[i]);
 }
 
 void Simulation::remove_outflow() {

@@ -46,7 +46,15 @@ class Simulation {
   void set_collision_params(const CollisionParams& particle, const CollisionParams& wall);
 
  private:
-  enum class StageKind { void_fraction, gas_solve, gas_forces, external_forces, free_flight, outflow };
+  enum class StageKind {
+    void_fraction,
+    gas_solve,
+    gas_forces,
+    gas_sources,
+    external_forces,
+    free_flight,
+    outflow
+  };
   struct Stage {
     StageKind kind;
     int profile_slot;
@@ -54,6 +62,7 @@ class Simulation {
   void build_stages();
   void apply_external_forces();
   void apply_gas_forces();
+  void return_gas_sources();
   void remove_outflow();
   static EventDriverSettings driver_settings(const Scene& scene, const ParticleArrays& p);
 
@@ -66,6 +75,7 @@ class Simulation {
   std::uint64_t removed_ = 0;
   std::unique_ptr<GasSolver> gas_;
   GasStepReport gas_report_;
+  std::vector<Vec2> gas_force_;  // per slot, from gas_forces to gas_sources in one step
 };
 
 }  // namespace riser

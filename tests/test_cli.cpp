@@ -145,7 +145,7 @@ TEST(Cli, RiserSectionWithGasRunsAndWritesGasOutputs) {
   EXPECT_NE(header.find("solids_holdup_kg_m"), std::string::npos) << header;
   std::ifstream in(dir / "summary.json");
   const auto j = nlohmann::json::parse(in);
-  for (const char* stage : {"void_fraction", "gas_solve", "gas_forces", "external_forces", "free_flight", "outflow"})
+  for (const char* stage : {"void_fraction", "gas_solve", "gas_forces", "gas_sources", "external_forces", "free_flight", "outflow"})
     EXPECT_TRUE(j["stage_profile"].contains(stage)) << stage;
   EXPECT_LT(j["gas"]["last_solver_residual"].get<double>(), 1e-8);
 }

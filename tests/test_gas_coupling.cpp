@@ -68,6 +68,8 @@ TEST(GasCoupling, SettlingParticleReachesTerminalVelocityAndFollowsEq1) {
     for (const auto& name : sim.profile().names()) found = found || name == stage;
     EXPECT_TRUE(found) << stage;
   }
+  // One-way coupling: no reaction to return.
+  for (const auto& name : sim.profile().names()) EXPECT_NE(name, "gas_sources");
 }
 
 TEST(GasCoupling, TwoWayCouplingHandsTheParticlesMomentumToTheGas) {
