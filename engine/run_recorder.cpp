@@ -77,7 +77,7 @@ RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir
   timeseries_ =
       "time_s,particles,kinetic_translational_j,kinetic_rotational_j,"
       "granular_temperature_m2_s2,momentum_x_kg_m_s,momentum_y_kg_m_s,collisions_pp,"
-      "collisions_pw,collapse_remedies,particles_removed";
+      "collisions_pw,collapse_remedies,particles_removed,particles_fed";
   if (sim.gas()) timeseries_ += ",pressure_drop_pa,solids_fraction,solids_holdup_kg_m,gas_solver_residual";
   timeseries_ += "\n";
   record_row(sim);
@@ -101,10 +101,10 @@ void RunRecorder::record_row(const Simulation& sim) {
   last_row_step_ = sim.steps();
   const EnergyMomentum em = measure_energy_momentum(sim.particles());
   const EventCounters& c = sim.event_counters();
-  timeseries_ += fmt::format("{},{},{},{},{},{},{},{},{},{},{}", sim.time(), sim.particles().size(),
+  timeseries_ += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}", sim.time(), sim.particles().size(),
                              em.translational_j, em.rotational_j, em.temperature_m2_s2,
                              em.momentum.x, em.momentum.y, c.collisions_pp, c.collisions_pw,
-                             c.collapse_remedies, sim.particles_removed());
+                             c.collapse_remedies, sim.particles_removed(), sim.particles_fed());
   if (const GasSolver* gas = sim.gas()) {
     const Scene& s = sim.scene();
     const auto probes = s.output.pressure_probes.value_or(
@@ -145,6 +145,7 @@ void RunRecorder::finish(const Simulation& sim, double wall_time_s) {
   j["steps"] = sim.steps();
   j["particles"] = sim.particles().size();
   j["particles_removed"] = sim.particles_removed();
+  j["particles_fed"] = sim.particles_fed();
   j["collisions_pp"] = c.collisions_pp;
   j["collisions_pw"] = c.collisions_pw;
   j["collapse_remedies"] = c.collapse_remedies;

@@ -75,6 +75,16 @@ struct ForceSpec {
   PorosityModel porosity = PorosityModel::hoomans3d;
 };
 
+// Particle feed at the bottom (MODEL.md 7): G_s W D / m particles per second, D = d_p.
+struct FeedSpec {
+  double mass_flux_kg_m2_s = 0.0;  // 0: no feed
+  // Initial axial velocity of fed particles; unset: u_gas - u_t (MODEL.md 7 decision).
+  std::optional<double> velocity_m_s;
+  // Height of the band above the bottom where new particles go; 0: the bottom row of gas
+  // cells, or 5 diameters without a gas.
+  double band_height_m = 0.0;
+};
+
 struct Scene {
   std::string title;
   std::string description;
@@ -92,6 +102,7 @@ struct Scene {
   EngineSpec engine;
   GasSpec gas;
   ForceSpec forces;
+  FeedSpec feed;
 };
 
 }  // namespace riser

@@ -661,6 +661,13 @@ Scene build_scene(toml::table& root, const std::string& source_name,
                                  {{"hoomans3d", PorosityModel::hoomans3d}, {"two_d", PorosityModel::two_d}});
     r.finish();
   }
+  if (const toml::table* t = top.subtable("feed")) {
+    TableReader r(*t, "feed", problems);
+    s.feed.mass_flux_kg_m2_s = *r.real("mass_flux", 0.0, kNonNegative);
+    if (r.has("velocity")) s.feed.velocity_m_s = r.real("velocity", 0.0, Range{});
+    s.feed.band_height_m = *r.real("band_height", 0.0, kNonNegative);
+    r.finish();
+  }
   top.finish();
 
   // Cross-table checks, once the parts are known to be sound.
@@ -687,6 +694,11 @@ Scene build_scene(toml::table& root, const std::string& source_name,
             g[0], g[1], g[2], g[3]));
     }
     check_explicit_particles(s, origins, problems);
+    if (s.feed.mass_flux_kg_m2_s > 0.0 && !s.feed.velocity_m_s && !s.gas.enabled)
+      problems.add_plain("feed.velocity: give the initial velocity of fed particles; without a gas "
+                         "there is no u_gas - u_t to default to");
+    if (s.feed.mass_flux_kg_m2_s > 0.0 && !s.domain.reflects(Side::bottom))
+      problems.add_plain("feed.mass_flux: particles are fed at the bottom, which must be a wall or an inflow");
     if (s.output.pressure_probes && (*s.output.pressure_probes)[1] > s.domain.height)
       problems.add_plain(fmt::format("output.pressure_probes: {:g} m is above the domain (height {:g} m)",
                                      (*s.output.pressure_probes)[1], s.domain.height));

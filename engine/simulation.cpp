@@ -84,6 +84,27 @@ Simulation::Simulation(const Scene& scene, ParticleArrays initial)
     const bool bottom_inflow = scene_.domain.side(Side::bottom) == BoundaryKind::inflow;
     gas_->initialize({0.0, bottom_inflow ? scene_.gas.inflow_velocity_m_s : 0.0});
   }
+  if (scene_.feed.mass_flux_kg_m2_s > 0.0) {
+    // MODEL.md 7: G_s W D / m per second, with the slab depth D = d_p.
+    const double d = scene_.particles.diameter_m;
+    const double m = sphere_mass(d, scene_.particles.density_kg_m3);
+    feed_rate_ = scene_.feed.mass_flux_kg_m2_s * scene_.domain.width * d / m;
+    if (scene_.feed.velocity_m_s) {
+      feed_velocity_ = *scene_.feed.velocity_m_s;
+    } else {
+      // MODEL.md 7 decision: the uniform-flow estimate u_gas - u_t.
+      const GasState air{scene_.gas.properties.density(), scene_.gas.properties.viscosity_pa_s};
+      const double g = std::abs(scene_.gravity_m_s2.y);
+      feed_velocity_ = scene_.gas.inflow_velocity_m_s -
+                       (g > 0.0 ? terminal_velocity(d, scene_.particles.density_kg_m3, g, air) : 0.0);
+    }
+    feed_band_ = scene_.feed.band_height_m > 0.0 ? scene_.feed.band_height_m
+                 : gas_ ? gas_->dy()
+                        : 5.0 * d;
+    feed_band_ = std::max(feed_band_, 1.5 * d);
+    feed_rng_ = Random(scene_.seed ^ 0x9e3779b97f4a7c15ULL);
+  }
+  for (std::uint64_t pid : particles_.id) next_id_ = std::max(next_id_, pid + 1);
   build_stages();
 }
 
@@ -106,6 +127,7 @@ void Simulation::build_stages() {
     add(StageKind::external_forces, "external_forces");
   add(StageKind::free_flight, "free_flight");
   if (scene_.domain.has_outflow()) add(StageKind::outflow, "outflow");
+  if (feed_rate_ > 0.0) add(StageKind::feed, "feed");
 }
 
 void Simulation::step() {
@@ -125,6 +147,7 @@ void Simulation::step() {
       case StageKind::external_forces: apply_external_forces(); break;
       case StageKind::free_flight: driver_.advance_to(t_end); break;
       case StageKind::outflow: remove_outflow(); break;
+      case StageKind::feed: feed_particles(); break;
     }
   }
   ++steps_;
@@ -211,6 +234,45 @@ void Simulation::remove_outflow() {
     }
   }
   if (any) driver_.invalidate();
+}
+
+void Simulation::feed_particles() {
+  // MODEL.md 7: random places in the bottom band, clear of the walls and of every particle;
+  // a particle that finds no room this step stays owed and is fed in a later step.
+  feed_due_ += feed_rate_ * scene_.dt_s;
+  const auto owed = static_cast<std::uint64_t>(std::floor(feed_due_));
+  if (owed == 0) return;
+  const double d = scene_.particles.diameter_m, r = 0.5 * d;
+  const Domain& dom = scene_.domain;
+  // Everything that could touch the band: the particles below its top plus one diameter.
+  std::vector<Vec2> near;
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (particles_.y[i] < feed_band_ + d) near.push_back({particles_.x[i], particles_.y[i]});
+  std::uint64_t placed = 0;
+  for (std::uint64_t k = 0; k < owed; ++k) {
+    bool ok = false;
+    for (int attempt = 0; attempt < 200 && !ok; ++attempt) {
+      const Vec2 c{feed_rng_.uniform(r, dom.width - r), feed_rng_.uniform(r, feed_band_ - r)};
+      ok = true;
+      for (const Vec2& q : near) {
+        const Vec2 sep = dom.minimum_image(c.x - q.x, c.y - q.y);
+        // A hair of clearance, so that a fresh particle never starts in contact.
+        if (dot(sep, sep) < d * d * (1.0 + 1e-9)) {
+          ok = false;
+          break;
+        }
+      }
+      if (ok) {
+        particles_.add(next_id_++, c.x, c.y, 0.0, feed_velocity_, 0.0, d, scene_.particles.density_kg_m3);
+        near.push_back(c);
+        ++placed;
+      }
+    }
+    if (!ok) break;  // the band is full: the rest stay owed
+  }
+  feed_due_ -= static_cast<double>(placed);
+  fed_ += placed;
+  if (placed > 0) driver_.invalidate();
 }
 
 void Simulation::set_collision_params(const CollisionParams& particle, const CollisionParams& wall) {

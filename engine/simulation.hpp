@@ -10,6 +10,7 @@
 #include "engine/event_driver.hpp"
 #include "engine/gas_solver.hpp"
 #include "engine/particles.hpp"
+#include "engine/random.hpp"
 #include "engine/scene.hpp"
 #include "engine/stage_profile.hpp"
 
@@ -38,6 +39,9 @@ class Simulation {
   const EventCounters& event_counters() const { return driver_.counters(); }
   const EventDriver& driver() const { return driver_; }
   std::uint64_t particles_removed() const { return removed_; }
+  std::uint64_t particles_fed() const { return fed_; }
+  // Fed particles per second (MODEL.md 7), and the velocity they start with.
+  double feed_rate_per_s() const { return feed_rate_; }
   // The gas phase, or nullptr when the scene has none.
   const GasSolver* gas() const { return gas_.get(); }
   const GasStepReport& last_gas_report() const { return gas_report_; }
@@ -53,7 +57,8 @@ class Simulation {
     gas_sources,
     external_forces,
     free_flight,
-    outflow
+    outflow,
+    feed
   };
   struct Stage {
     StageKind kind;
@@ -64,6 +69,7 @@ class Simulation {
   void apply_gas_forces();
   void return_gas_sources();
   void remove_outflow();
+  void feed_particles();
   static EventDriverSettings driver_settings(const Scene& scene, const ParticleArrays& p);
 
   Scene scene_;
@@ -73,6 +79,13 @@ class Simulation {
   std::vector<Stage> stages_;
   std::uint64_t steps_ = 0;
   std::uint64_t removed_ = 0;
+  std::uint64_t fed_ = 0;
+  std::uint64_t next_id_ = 0;
+  double feed_rate_ = 0.0;      // particles per second
+  double feed_due_ = 0.0;       // particles owed, the fractional remainder carried over
+  double feed_velocity_ = 0.0;  // m/s, upward
+  double feed_band_ = 0.0;      // m
+  Random feed_rng_{0};
   std::unique_ptr<GasSolver> gas_;
   GasStepReport gas_report_;
   std::vector<Vec2> gas_force_;  // per slot, from gas_forces to gas_sources in one step
