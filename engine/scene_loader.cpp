@@ -682,8 +682,10 @@ Scene build_scene(toml::table& root, const std::string& source_name,
       problems.add_plain(fmt::format(
           "domain.height: a periodic axis needs at least 3 neighbour cells: height {:g} m < 3 x {:g} m",
           s.domain.height, cell));
-    if (!s.particles.random && s.particles.list.empty() && !root["particles"]["csv"])
-      problems.add_plain("particles: give [particles.random], [[particles.list]] or particles.csv");
+    if (!s.particles.random && s.particles.list.empty() && !root["particles"]["csv"] &&
+        s.feed.mass_flux_kg_m2_s <= 0.0)
+      problems.add_plain("particles: give [particles.random], [[particles.list]] or particles.csv "
+                         "(or a [feed] to start empty)");
     if (s.particles.random && s.particles.random->region) {
       const auto& g = *s.particles.random->region;
       if (g[0] < 0 || g[1] < 0 || g[2] > s.domain.width || g[3] > s.domain.height ||
