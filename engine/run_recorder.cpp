@@ -66,6 +66,17 @@ SectionReading read_section(const GasSolver& gas, double y_low, double y_high) {
   return r;
 }
 
+std::vector<double> lateral_profile(const GasSolver& gas, double y) {
+  const auto& g = gas.grid();
+  const double s = std::clamp(y / gas.dy() - 0.5, 0.0, g.ny - 1.0);
+  const int j = std::min(static_cast<int>(s), std::max(g.ny - 2, 0));
+  const double f = g.ny > 1 ? s - j : 0.0;
+  std::vector<double> out(g.nx);
+  for (int i = 0; i < g.nx; ++i)
+    out[i] = 1.0 - ((1 - f) * gas.void_fraction()(i, j) + f * gas.void_fraction()(i, std::min(j + 1, g.ny - 1)));
+  return out;
+}
+
 RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir_(std::move(dir)) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
@@ -83,6 +94,38 @@ RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir
   record_row(sim);
   if (snapshot_every_steps_ > 0) write_snapshot(sim);
   if (gas_every_steps_ > 0 && sim.gas()) write_gas_fields(sim);
+  if (s.statistics.enabled && sim.gas()) {
+    // MODEL.md 8: by default the second half of the run (the paper: the final 10 s of 20).
+    const double from = s.statistics.average_from_s.value_or(0.5 * s.end_time_s);
+    sample_every_steps_ = steps_per(s.statistics.interval_s, s.dt_s);
+    sample_from_step_ = static_cast<std::uint64_t>(std::llround(from / s.dt_s));
+    const auto end_step = static_cast<std::uint64_t>(std::llround(s.end_time_s / s.dt_s));
+    const std::uint64_t samples =
+        end_step > sample_from_step_ ? (end_step - sample_from_step_) / sample_every_steps_ : 0;
+    const std::size_t per_batch = std::max<std::uint64_t>(1, samples / s.statistics.batches);
+    for (std::size_t k = 0; k < s.statistics.profile_heights_m.size(); ++k)
+      profiles_.emplace_back(static_cast<std::size_t>(sim.gas()->grid().nx), per_batch);
+  }
+}
+
+void RunRecorder::sample_profiles(const Simulation& sim) {
+  const auto& heights = sim.scene().statistics.profile_heights_m;
+  for (std::size_t k = 0; k < profiles_.size(); ++k) profiles_[k].add(lateral_profile(*sim.gas(), heights[k]));
+}
+
+void RunRecorder::write_profiles(const Simulation& sim) const {
+  const auto& st = sim.scene().statistics;
+  const GasSolver& gas = *sim.gas();
+  for (std::size_t k = 0; k < profiles_.size(); ++k) {
+    const auto mean = profiles_[k].mean(), err = profiles_[k].standard_error();
+    std::string out = fmt::format("# lateral solids fraction at y = {} m; {} batches from t = {} s\n",
+                                  st.profile_heights_m[k], profiles_[k].batches(),
+                                  st.average_from_s.value_or(0.5 * sim.scene().end_time_s));
+    out += "x_m,solids_fraction,standard_error\n";
+    for (int i = 0; i < gas.grid().nx; ++i)
+      out += fmt::format("{},{},{}\n", (i + 0.5) * gas.dx(), mean[i], err[i]);
+    write_file_atomically(dir_ / fmt::format("profile_{:.3f}m.csv", st.profile_heights_m[k]), out);
+  }
 }
 
 void RunRecorder::write_gas_fields(const Simulation& sim) {
@@ -94,6 +137,7 @@ void RunRecorder::after_step(const Simulation& sim) {
   if (row_every_steps_ > 0 && step % row_every_steps_ == 0) record_row(sim);
   if (snapshot_every_steps_ > 0 && step % snapshot_every_steps_ == 0) write_snapshot(sim);
   if (gas_every_steps_ > 0 && sim.gas() && step % gas_every_steps_ == 0) write_gas_fields(sim);
+  if (!profiles_.empty() && step > sample_from_step_ && step % sample_every_steps_ == 0) sample_profiles(sim);
 }
 
 void RunRecorder::record_row(const Simulation& sim) {
@@ -131,6 +175,7 @@ void RunRecorder::finish(const Simulation& sim, double wall_time_s) {
   write_timeseries();
   write_file_atomically(dir_ / "particles.csv", particles_csv(sim.particles()));
   if (sim.gas()) write_file_atomically(dir_ / "gas.csv", gas_fields_csv(*sim.gas()));
+  if (!profiles_.empty()) write_profiles(sim);
 
   const EnergyMomentum em = measure_energy_momentum(sim.particles());
   const EventCounters& c = sim.event_counters();

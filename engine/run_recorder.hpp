@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/batch_means.hpp"
 #include "engine/simulation.hpp"
 
 namespace riser {
@@ -32,6 +33,11 @@ class RunRecorder {
   std::uint64_t snapshot_every_steps_ = 0;  // 0: none
   std::uint64_t gas_every_steps_ = 0;       // 0: the final field only
   int gas_snapshots_ = 0;
+  // Lateral profiles (MODEL.md 8): one accumulator per height, sampled from sample_from_.
+  std::vector<BatchMeans> profiles_;
+  std::uint64_t sample_every_steps_ = 0, sample_from_step_ = 0;
+  void sample_profiles(const Simulation& sim);
+  void write_profiles(const Simulation& sim) const;
   std::uint64_t last_row_step_ = ~0ULL;
   int snapshots_ = 0;
   std::string timeseries_;
@@ -50,5 +56,9 @@ struct SectionReading {
   double solids_fraction = 0.0;
 };
 SectionReading read_section(const GasSolver& gas, double y_low, double y_high);
+
+// The solids fraction 1 - eps of each column of gas cells at height y (linear between the
+// rows of cell centres around it).
+std::vector<double> lateral_profile(const GasSolver& gas, double y);
 
 }  // namespace riser

@@ -85,6 +85,15 @@ struct FeedSpec {
   double band_height_m = 0.0;
 };
 
+// Time-averaged statistics of the riser (MODEL.md 8), computed only when asked for.
+struct StatisticsSpec {
+  bool enabled = false;
+  std::vector<double> profile_heights_m{0.2};  // lateral solids-fraction profiles
+  std::optional<double> average_from_s;        // unset: the second half of the run
+  double interval_s = 1e-3;                    // between samples
+  int batches = 10;                            // for the error bars
+};
+
 struct Scene {
   std::string title;
   std::string description;
@@ -103,6 +112,7 @@ struct Scene {
   GasSpec gas;
   ForceSpec forces;
   FeedSpec feed;
+  StatisticsSpec statistics;
 };
 
 }  // namespace riser

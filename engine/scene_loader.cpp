@@ -668,6 +668,25 @@ Scene build_scene(toml::table& root, const std::string& source_name,
     s.feed.band_height_m = *r.real("band_height", 0.0, kNonNegative);
     r.finish();
   }
+  if (const toml::table* t = top.subtable("statistics")) {
+    TableReader r(*t, "statistics", problems);
+    StatisticsSpec& st = s.statistics;
+    st.enabled = true;
+    if (const toml::node* n = r.node("profile_heights")) {
+      const toml::array* a = n->as_array();
+      st.profile_heights_m.clear();
+      bool ok = a && !a->empty();
+      for (std::size_t k = 0; ok && k < a->size(); ++k) {
+        ok = (*a)[k].is_number() && *(*a)[k].value<double>() >= 0.0;
+        if (ok) st.profile_heights_m.push_back(*(*a)[k].value<double>());
+      }
+      if (!ok) problems.add(n->source(), "statistics.profile_heights", "expected a list of heights >= 0 in m");
+    }
+    if (r.has("average_from")) st.average_from_s = r.real("average_from", 0.0, kNonNegative);
+    st.interval_s = *r.real("interval", st.interval_s, kPositive);
+    st.batches = static_cast<int>(*r.integer("batches", st.batches, 2));
+    r.finish();
+  }
   top.finish();
 
   // Cross-table checks, once the parts are known to be sound.
@@ -701,6 +720,12 @@ Scene build_scene(toml::table& root, const std::string& source_name,
                          "there is no u_gas - u_t to default to");
     if (s.feed.mass_flux_kg_m2_s > 0.0 && !s.domain.reflects(Side::bottom))
       problems.add_plain("feed.mass_flux: particles are fed at the bottom, which must be a wall or an inflow");
+    if (s.statistics.enabled && !s.gas.enabled)
+      problems.add_plain("statistics: the profiles are of the gas cells' solids fraction: add a [gas] table");
+    for (double h : s.statistics.profile_heights_m)
+      if (s.statistics.enabled && h > s.domain.height)
+        problems.add_plain(fmt::format("statistics.profile_heights: {:g} m is above the domain (height {:g} m)", h,
+                                       s.domain.height));
     if (s.output.pressure_probes && (*s.output.pressure_probes)[1] > s.domain.height)
       problems.add_plain(fmt::format("output.pressure_probes: {:g} m is above the domain (height {:g} m)",
                                      (*s.output.pressure_probes)[1], s.domain.height));

@@ -2,6 +2,7 @@ include(GoogleTest)
 
 # Fast tests of the engine and the CLI (run by `make test`).
 add_executable(engine_tests
+  test_batch_means.cpp
   test_bouncing_ball.cpp
   test_collision_model.cpp
   test_collision_time.cpp

@@ -150,6 +150,36 @@ TEST(Cli, RiserSectionWithGasRunsAndWritesGasOutputs) {
   EXPECT_LT(j["gas"]["last_solver_residual"].get<double>(), 1e-8);
 }
 
+TEST(Cli, LateralProfilesWithErrorBars) {
+  const auto dir = temp_dir("profile");
+  const auto r = riser("run " + std::string(RISER_TEST_DATA_DIR) + "/mini-riser.toml -q --out " + dir.string() +
+                       " --set statistics.profile_heights=[0.02,0.05] --set statistics.average_from=0.004"
+                       " --set statistics.batches=4");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"profile_0.020m.csv", "profile_0.050m.csv"}) {
+    std::ifstream in(dir / f);
+    ASSERT_TRUE(in) << f;
+    std::string line;
+    std::getline(in, line);
+    EXPECT_NE(line.find("4 batches"), std::string::npos) << line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "x_m,solids_fraction,standard_error");
+    int rows = 0;
+    for (; std::getline(in, line); ++rows) {
+      double x = 0, phi = -1, err = -1;
+      ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &x, &phi, &err), 3) << line;
+      EXPECT_GE(phi, 0.0);
+      EXPECT_LT(phi, 0.5);
+      EXPECT_GE(err, 0.0);
+    }
+    EXPECT_EQ(rows, 4);  // one per gas column
+  }
+  // Without a gas there is no void fraction to profile.
+  const auto bad = riser("check " + kPreset + " --set statistics.batches=4");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("[gas]"), std::string::npos) << bad.output;
+}
+
 TEST(Cli, CheckValidatesWithoutRunning) {
   auto r = riser("check " + kPreset);
   EXPECT_EQ(r.status, 0);

@@ -176,6 +176,23 @@ TEST(GasCoupling, SuspensionPressureDropEqualsTheWeightOfTheSolids) {
   EXPECT_NEAR((dp - dp_gas) / (weight - weight_one), 1.0, 0.03);
 }
 
+TEST(GasCoupling, LateralProfileReadsTheCellsAtAHeight) {
+  GasGridSpec g;
+  g.nx = 4;
+  g.ny = 10;
+  g.width_m = 0.04;
+  g.height_m = 0.1;
+  GasSolver gas(g, GasProperties{}, GasSolverSettings{});
+  for (int j = 0; j < 10; ++j)
+    for (int i = 0; i < 4; ++i) gas.void_fraction_next()(i, j) = 1.0 - 0.01 * (i + 1) - 0.001 * j;
+  gas.initialize({0.0, 0.0});
+  // At a row of cell centres (y = 0.035: row 3) exactly that row; halfway to the next, the mean.
+  auto at = lateral_profile(gas, 0.035);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(at[i], 0.01 * (i + 1) + 0.003, 1e-14);
+  at = lateral_profile(gas, 0.040);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(at[i], 0.01 * (i + 1) + 0.0035, 1e-14);
+}
+
 TEST(GasCoupling, SpinningParticleInStillGasSpinsDownAsEq8) {
   // Creeping range (Re_omega = 0.25): omega(t) = omega0 exp(-pi mu d^3 t / I).
   Scene s = test::walled_box(0.02, 0.02);
