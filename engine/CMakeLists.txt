@@ -4,6 +4,7 @@ add_library(riser_engine STATIC
   atomic_file.cpp
   calendar_queue.cpp
   cell_grid.cpp
+  clusters.cpp
   collision_model.cpp
   coupling.cpp
   diagnostics.cpp

@@ -90,6 +90,7 @@ RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir
       "granular_temperature_m2_s2,momentum_x_kg_m_s,momentum_y_kg_m_s,collisions_pp,"
       "collisions_pw,collapse_remedies,particles_removed,particles_fed";
   if (sim.gas()) timeseries_ += ",pressure_drop_pa,solids_fraction,solids_holdup_kg_m,gas_solver_residual";
+  if (sim.gas() && s.statistics.enabled) timeseries_ += ",clusters";
   timeseries_ += "\n";
   record_row(sim);
   if (snapshot_every_steps_ > 0) write_snapshot(sim);
@@ -108,9 +109,26 @@ RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir
   }
 }
 
+std::vector<Cluster> RunRecorder::clusters_now(const Simulation& sim) const {
+  const GasSolver& gas = *sim.gas();
+  Field2D solids(gas.grid().nx, gas.grid().ny, 0.0);
+  for (int j = 0; j < gas.grid().ny; ++j)
+    for (int i = 0; i < gas.grid().nx; ++i) solids(i, j) = 1.0 - gas.void_fraction()(i, j);
+  return find_clusters(solids, gas.dx(), gas.dy(), sim.scene().statistics.cluster_threshold, sim.particles());
+}
+
 void RunRecorder::sample_profiles(const Simulation& sim) {
   const auto& heights = sim.scene().statistics.profile_heights_m;
   for (std::size_t k = 0; k < profiles_.size(); ++k) profiles_[k].add(lateral_profile(*sim.gas(), heights[k]));
+  if (wall_velocity_counts_.empty())
+    wall_velocity_counts_.assign(static_cast<std::size_t>(-2.0 * kVelocityMin / kVelocityBin), 0.0);
+  for (const Cluster& c : clusters_now(sim)) {
+    clusters_csv_ += fmt::format("{},{},{},{},{},{},{}\n", sim.time(), c.cells, c.x_m, c.y_m, c.solids_mass_kg,
+                                 c.vertical_velocity_m_s, c.at_wall ? 1 : 0);
+    if (!c.at_wall || c.solids_mass_kg <= 0.0) continue;
+    const auto bin = static_cast<long>(std::floor((c.vertical_velocity_m_s - kVelocityMin) / kVelocityBin));
+    if (bin >= 0 && bin < static_cast<long>(wall_velocity_counts_.size())) wall_velocity_counts_[bin] += 1.0;
+  }
 }
 
 void RunRecorder::write_profiles(const Simulation& sim) const {
@@ -157,6 +175,7 @@ void RunRecorder::record_row(const Simulation& sim) {
     // Hold-up: the solids mass in the domain per unit slab depth, kg/m.
     timeseries_ += fmt::format(",{},{},{},{}", r.pressure_drop_pa, r.solids_fraction,
                                em.mass_kg / s.particles.diameter_m, sim.last_gas_report().solver_residual);
+    if (s.statistics.enabled) timeseries_ += fmt::format(",{}", clusters_now(sim).size());
   }
   timeseries_ += "\n";
 }
@@ -175,7 +194,18 @@ void RunRecorder::finish(const Simulation& sim, double wall_time_s) {
   write_timeseries();
   write_file_atomically(dir_ / "particles.csv", particles_csv(sim.particles()));
   if (sim.gas()) write_file_atomically(dir_ / "gas.csv", gas_fields_csv(*sim.gas()));
-  if (!profiles_.empty()) write_profiles(sim);
+  if (!profiles_.empty()) {
+    write_profiles(sim);
+    write_file_atomically(dir_ / "clusters.csv",
+                          "time_s,cells,x_m,y_m,solids_mass_kg,vertical_velocity_m_s,at_wall\n" + clusters_csv_);
+    std::string hist = "# vertical velocity of clusters touching a wall, over the averaging window\n"
+                       "velocity_low_m_s,velocity_high_m_s,count\n";
+    for (std::size_t b = 0; b < wall_velocity_counts_.size(); ++b) {
+      const double low = kVelocityMin + static_cast<double>(b) * kVelocityBin;
+      hist += fmt::format("{},{},{}\n", low, low + kVelocityBin, wall_velocity_counts_[b]);
+    }
+    write_file_atomically(dir_ / "wall_cluster_velocities.csv", hist);
+  }
 
   const EnergyMomentum em = measure_energy_momentum(sim.particles());
   const EventCounters& c = sim.event_counters();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/batch_means.hpp"
+#include "engine/clusters.hpp"
 #include "engine/simulation.hpp"
 
 namespace riser {
@@ -37,6 +38,10 @@ class RunRecorder {
   std::vector<BatchMeans> profiles_;
   std::uint64_t sample_every_steps_ = 0, sample_from_step_ = 0;
   void sample_profiles(const Simulation& sim);
+  std::vector<Cluster> clusters_now(const Simulation& sim) const;
+  std::string clusters_csv_;                  // every cluster of every sample
+  std::vector<double> wall_velocity_counts_;  // histogram of wall-cluster velocities
+  static constexpr double kVelocityBin = 0.25, kVelocityMin = -5.0;
   void write_profiles(const Simulation& sim) const;
   std::uint64_t last_row_step_ = ~0ULL;
   int snapshots_ = 0;

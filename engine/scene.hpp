@@ -92,6 +92,7 @@ struct StatisticsSpec {
   std::optional<double> average_from_s;        // unset: the second half of the run
   double interval_s = 1e-3;                    // between samples
   int batches = 10;                            // for the error bars
+  double cluster_threshold = 0.02;             // solids fraction of a cluster cell (clusters.hpp)
 };
 
 struct Scene {

@@ -685,6 +685,7 @@ Scene build_scene(toml::table& root, const std::string& source_name,
     if (r.has("average_from")) st.average_from_s = r.real("average_from", 0.0, kNonNegative);
     st.interval_s = *r.real("interval", st.interval_s, kPositive);
     st.batches = static_cast<int>(*r.integer("batches", st.batches, 2));
+    st.cluster_threshold = *r.real("cluster_threshold", st.cluster_threshold, Range{0.0, 1.0, true, true});
     r.finish();
   }
   top.finish();

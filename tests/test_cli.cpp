@@ -174,6 +174,11 @@ TEST(Cli, LateralProfilesWithErrorBars) {
     }
     EXPECT_EQ(rows, 4);  // one per gas column
   }
+  for (const char* f : {"clusters.csv", "wall_cluster_velocities.csv"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  std::ifstream ts(dir / "timeseries.csv");
+  std::string header;
+  std::getline(ts, header);
+  EXPECT_NE(header.find(",clusters"), std::string::npos) << header;
   // Without a gas there is no void fraction to profile.
   const auto bad = riser("check " + kPreset + " --set statistics.batches=4");
   EXPECT_EQ(bad.status, 2);
