@@ -77,6 +77,20 @@ std::vector<double> lateral_profile(const GasSolver& gas, double y) {
   return out;
 }
 
+std::vector<double> axial_profile(const GasSolver& gas) {
+  const auto& g = gas.grid();
+  std::vector<double> out(g.ny, 0.0);
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) out[j] += 1.0 - gas.void_fraction()(i, j);
+    out[j] /= g.nx;
+  }
+  return out;
+}
+
+namespace {
+constexpr int kAxialBands = 10;  // axial solids profile columns in timeseries.csv
+}
+
 RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir_(std::move(dir)) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
@@ -90,7 +104,11 @@ RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir
       "granular_temperature_m2_s2,momentum_x_kg_m_s,momentum_y_kg_m_s,collisions_pp,"
       "collisions_pw,collapse_remedies,particles_removed,particles_fed";
   if (sim.gas()) timeseries_ += ",pressure_drop_pa,solids_fraction,solids_holdup_kg_m,gas_solver_residual";
-  if (sim.gas() && s.statistics.enabled) timeseries_ += ",clusters";
+  if (sim.gas()) timeseries_ += ",mass_flux_out_kg_m2_s";
+  if (sim.gas() && s.statistics.enabled) {
+    timeseries_ += ",clusters";
+    for (int b = 0; b < kAxialBands; ++b) timeseries_ += fmt::format(",solids_fraction_band{}", b);
+  }
   timeseries_ += "\n";
   record_row(sim);
   if (snapshot_every_steps_ > 0) write_snapshot(sim);
@@ -106,6 +124,7 @@ RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir
     const std::size_t per_batch = std::max<std::uint64_t>(1, samples / s.statistics.batches);
     for (std::size_t k = 0; k < s.statistics.profile_heights_m.size(); ++k)
       profiles_.emplace_back(static_cast<std::size_t>(sim.gas()->grid().nx), per_batch);
+    axial_.emplace_back(static_cast<std::size_t>(sim.gas()->grid().ny), per_batch);
   }
 }
 
@@ -120,6 +139,7 @@ std::vector<Cluster> RunRecorder::clusters_now(const Simulation& sim) const {
 void RunRecorder::sample_profiles(const Simulation& sim) {
   const auto& heights = sim.scene().statistics.profile_heights_m;
   for (std::size_t k = 0; k < profiles_.size(); ++k) profiles_[k].add(lateral_profile(*sim.gas(), heights[k]));
+  for (BatchMeans& a : axial_) a.add(axial_profile(*sim.gas()));
   if (wall_velocity_counts_.empty())
     wall_velocity_counts_.assign(static_cast<std::size_t>(-2.0 * kVelocityMin / kVelocityBin), 0.0);
   for (const Cluster& c : clusters_now(sim)) {
@@ -134,6 +154,14 @@ void RunRecorder::sample_profiles(const Simulation& sim) {
 void RunRecorder::write_profiles(const Simulation& sim) const {
   const auto& st = sim.scene().statistics;
   const GasSolver& gas = *sim.gas();
+  for (const BatchMeans& a : axial_) {
+    const auto mean = a.mean(), err = a.standard_error();
+    std::string out = fmt::format("# row-averaged solids fraction; {} batches from t = {} s\n", a.batches(),
+                                  st.average_from_s.value_or(0.5 * sim.scene().end_time_s));
+    out += "y_m,solids_fraction,standard_error\n";
+    for (int j = 0; j < gas.grid().ny; ++j) out += fmt::format("{},{},{}\n", (j + 0.5) * gas.dy(), mean[j], err[j]);
+    write_file_atomically(dir_ / "axial_profile.csv", out);
+  }
   for (std::size_t k = 0; k < profiles_.size(); ++k) {
     const auto mean = profiles_[k].mean(), err = profiles_[k].standard_error();
     std::string out = fmt::format("# lateral solids fraction at y = {} m; {} batches from t = {} s\n",
@@ -175,7 +203,26 @@ void RunRecorder::record_row(const Simulation& sim) {
     // Hold-up: the solids mass in the domain per unit slab depth, kg/m.
     timeseries_ += fmt::format(",{},{},{},{}", r.pressure_drop_pa, r.solids_fraction,
                                em.mass_kg / s.particles.diameter_m, sim.last_gas_report().solver_residual);
-    if (s.statistics.enabled) timeseries_ += fmt::format(",{}", clusters_now(sim).size());
+    // Solids leaving through the outlet since the last row, per unit slab area.
+    const double span = sim.time() - time_at_last_row_;
+    const double m = sphere_mass(s.particles.diameter_m, s.particles.density_kg_m3);
+    const double flux = span > 0.0 ? static_cast<double>(sim.particles_removed() - removed_at_last_row_) * m /
+                                         (span * s.domain.width * s.particles.diameter_m)
+                                   : 0.0;
+    removed_at_last_row_ = sim.particles_removed();
+    time_at_last_row_ = sim.time();
+    timeseries_ += fmt::format(",{}", flux);
+    if (s.statistics.enabled) {
+      timeseries_ += fmt::format(",{}", clusters_now(sim).size());
+      const std::vector<double> axial = axial_profile(*gas);
+      const int ny = gas->grid().ny;
+      for (int b = 0; b < kAxialBands; ++b) {
+        const int j0 = b * ny / kAxialBands, j1 = std::max(j0 + 1, (b + 1) * ny / kAxialBands);
+        double band = 0.0;
+        for (int j = j0; j < j1 && j < ny; ++j) band += axial[j];
+        timeseries_ += fmt::format(",{}", band / (j1 - j0));
+      }
+    }
   }
   timeseries_ += "\n";
 }

@@ -36,6 +36,9 @@ class RunRecorder {
   int gas_snapshots_ = 0;
   // Lateral profiles (MODEL.md 8): one accumulator per height, sampled from sample_from_.
   std::vector<BatchMeans> profiles_;
+  std::vector<BatchMeans> axial_;  // the row-averaged solids fraction, one accumulator
+  std::uint64_t removed_at_last_row_ = 0;
+  double time_at_last_row_ = 0.0;
   std::uint64_t sample_every_steps_ = 0, sample_from_step_ = 0;
   void sample_profiles(const Simulation& sim);
   std::vector<Cluster> clusters_now(const Simulation& sim) const;
@@ -65,5 +68,8 @@ SectionReading read_section(const GasSolver& gas, double y_low, double y_high);
 // The solids fraction 1 - eps of each column of gas cells at height y (linear between the
 // rows of cell centres around it).
 std::vector<double> lateral_profile(const GasSolver& gas, double y);
+
+// The solids fraction averaged over each row of gas cells, bottom to top.
+std::vector<double> axial_profile(const GasSolver& gas);
 
 }  // namespace riser

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <algorithm>
+#include <vector>
 #include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
@@ -174,15 +176,48 @@ TEST(Cli, LateralProfilesWithErrorBars) {
     }
     EXPECT_EQ(rows, 4);  // one per gas column
   }
-  for (const char* f : {"clusters.csv", "wall_cluster_velocities.csv"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  for (const char* f : {"clusters.csv", "wall_cluster_velocities.csv", "axial_profile.csv"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
   std::ifstream ts(dir / "timeseries.csv");
   std::string header;
   std::getline(ts, header);
   EXPECT_NE(header.find(",clusters"), std::string::npos) << header;
+  EXPECT_NE(header.find(",mass_flux_out_kg_m2_s"), std::string::npos) << header;
+  EXPECT_NE(header.find(",solids_fraction_band9"), std::string::npos) << header;
   // Without a gas there is no void fraction to profile.
   const auto bad = riser("check " + kPreset + " --set statistics.batches=4");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.output.find("[gas]"), std::string::npos) << bad.output;
+}
+
+TEST(Cli, SteadyFedRiserPassesItsFeedThroughTheOutlet) {
+  // 25 kg/m^2 s fed at the bottom of the mini riser (0.1 m, 5 m/s): once the particles
+  // have crossed it (well under 0.2 s) the mass flux out matches the feed. Over 0.1 s that
+  // is about 145 particles: counting noise 8 %, so 25 % is three standard deviations.
+  const auto dir = temp_dir("flux");
+  const auto r = riser("run " + std::string(RISER_TEST_DATA_DIR) + "/mini-riser.toml -q --out " + dir.string() +
+                       " --set feed.mass_flux=25 --until 0.6 --set output.interval=0.1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream ts(dir / "timeseries.csv");
+  std::string header, line;
+  std::getline(ts, header);
+  std::vector<std::string> names;
+  {
+    std::stringstream hs(header);
+    for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+  }
+  const auto col = std::find(names.begin(), names.end(), "mass_flux_out_kg_m2_s") - names.begin();
+  const auto tcol = std::find(names.begin(), names.end(), "time_s") - names.begin();
+  int checked = 0;
+  while (std::getline(ts, line)) {
+    std::vector<double> v;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) v.push_back(std::stod(c));
+    if (v[tcol] < 0.25) continue;
+    EXPECT_NEAR(v[col], 25.0, 0.25 * 25.0) << line;
+    ++checked;
+  }
+  EXPECT_GE(checked, 3);
 }
 
 TEST(Cli, CheckValidatesWithoutRunning) {
