@@ -56,11 +56,14 @@ struct ParticleArrays {
     for_each_array([&](auto& v) { pop(v); });
   }
 
-  // Reorders the slots: slot k receives the particle now in slot order[k].
+  // Reorders the slots: slot k receives the particle now in slot order[k]. The scratch
+  // buffers are kept, since a scene under gravity reorders at every step.
   void permute(const std::vector<int>& order) {
     for_each_array([&](auto& v) {
-      auto copy = v;
-      for (std::size_t k = 0; k < order.size(); ++k) v[k] = copy[order[k]];
+      auto& scratch = scratch_for(v);
+      scratch.resize(v.size());
+      for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = v[order[k]];
+      v.swap(scratch);
     });
   }
 
@@ -73,6 +76,12 @@ struct ParticleArrays {
     for (auto* v : {&x, &y, &vx, &vy, &omega, &radius, &mass, &inertia, &last_collision_s}) f(*v);
     f(id);
   }
+
+ private:
+  std::vector<double>& scratch_for(std::vector<double>&) { return scratch_real_; }
+  std::vector<std::uint64_t>& scratch_for(std::vector<std::uint64_t>&) { return scratch_id_; }
+  std::vector<double> scratch_real_;
+  std::vector<std::uint64_t> scratch_id_;
 };
 
 }  // namespace riser

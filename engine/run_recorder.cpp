@@ -43,16 +43,30 @@ std::string gas_fields_csv(const GasSolver& gas) {
   return out;
 }
 
+namespace {
+
+// The two rows of cell centres around height y and the weight of the upper one.
+struct RowBlend {
+  int lower, upper;
+  double f;
+};
+RowBlend row_blend(const GasSolver& gas, double y) {
+  const int ny = gas.grid().ny;
+  const double s = std::clamp(y / gas.dy() - 0.5, 0.0, ny - 1.0);
+  const int j = std::min(static_cast<int>(s), std::max(ny - 2, 0));
+  return {j, std::min(j + 1, ny - 1), ny > 1 ? s - j : 0.0};
+}
+
+}  // namespace
+
 SectionReading read_section(const GasSolver& gas, double y_low, double y_high) {
   // Pressure at a height: linear between the two rows of cell centres around it.
   const auto& g = gas.grid();
   auto row_pressure = [&](double y) {
-    const double s = std::clamp(y / gas.dy() - 0.5, 0.0, g.ny - 1.0);
-    const int j = std::min(static_cast<int>(s), g.ny - 2 < 0 ? 0 : g.ny - 2);
-    const double f = g.ny > 1 ? s - j : 0.0;
+    const RowBlend b = row_blend(gas, y);
     double sum = 0.0;
     for (int i = 0; i < g.nx; ++i)
-      sum += (1 - f) * gas.pressure()(i, j) + f * gas.pressure()(i, std::min(j + 1, g.ny - 1));
+      sum += (1 - b.f) * gas.pressure()(i, b.lower) + b.f * gas.pressure()(i, b.upper);
     return sum / g.nx;
   };
   SectionReading r;
@@ -67,13 +81,10 @@ SectionReading read_section(const GasSolver& gas, double y_low, double y_high) {
 }
 
 std::vector<double> lateral_profile(const GasSolver& gas, double y) {
-  const auto& g = gas.grid();
-  const double s = std::clamp(y / gas.dy() - 0.5, 0.0, g.ny - 1.0);
-  const int j = std::min(static_cast<int>(s), std::max(g.ny - 2, 0));
-  const double f = g.ny > 1 ? s - j : 0.0;
-  std::vector<double> out(g.nx);
-  for (int i = 0; i < g.nx; ++i)
-    out[i] = 1.0 - ((1 - f) * gas.void_fraction()(i, j) + f * gas.void_fraction()(i, std::min(j + 1, g.ny - 1)));
+  const RowBlend b = row_blend(gas, y);
+  std::vector<double> out(gas.grid().nx);
+  for (int i = 0; i < gas.grid().nx; ++i)
+    out[i] = 1.0 - ((1 - b.f) * gas.void_fraction()(i, b.lower) + b.f * gas.void_fraction()(i, b.upper));
   return out;
 }
 
