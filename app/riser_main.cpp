@@ -1,5 +1,6 @@
 // riser: the headless command line of RiserLab.
 //   riser run SCENE.toml [--set key=value]... [--until SECONDS] [--out DIR]
+//   riser run --resume CHECKPOINT [--until SECONDS] [--out DIR]
 //   riser check SCENE.toml [--set key=value]...
 // Exit codes: 0 success, 1 the run failed (a step could not finish, output could not be
 // written), 2 bad input (scene file, --set value, command line), 130 interrupted.
@@ -8,12 +9,16 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "app/progress.hpp"
 #include "engine/atomic_file.hpp"
+#include "engine/checkpoint.hpp"
 #include "engine/event_driver.hpp"
 #include "engine/placement.hpp"
 #include "engine/run_recorder.hpp"
@@ -35,8 +40,29 @@ struct RunOptions {
   std::vector<std::string> overrides;
   double until_s = -1.0;
   std::string out;
+  std::string resume;
   bool quiet = false;
 };
+
+constexpr const char* kCheckpointName = "checkpoint.rck";
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw riser::SceneError({fmt::format("{}: cannot open the scene file", file.string())});
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+// The checkpoint: the scene's text and overrides, then the simulation and the recorder.
+void write_checkpoint(const std::filesystem::path& path, const riser::CheckpointScene& source,
+                      const riser::Simulation& sim, const riser::RunRecorder& recorder) {
+  riser::ByteWriter w;
+  riser::save_scene_source(w, source);
+  sim.save(w);
+  recorder.save(w);
+  riser::write_checkpoint_file(path, w.bytes());
+}
 
 std::filesystem::path default_out_dir(const riser::Scene& s, const std::string& scene_file) {
   if (!s.output.dir.empty()) return s.output.dir;
@@ -44,16 +70,55 @@ std::filesystem::path default_out_dir(const riser::Scene& s, const std::string& 
 }
 
 int run(const RunOptions& o) {
-  riser::Scene scene = riser::load_scene(o.scene, o.overrides);
-  if (o.until_s > 0.0) scene.end_time_s = o.until_s;
-  const std::filesystem::path out =
-      o.out.empty() ? default_out_dir(scene, o.scene) : std::filesystem::path(o.out);
-
-  riser::Simulation sim(scene);
-  riser::RunRecorder recorder(out, sim);
+  riser::CheckpointScene source;
+  riser::Scene scene;
+  std::unique_ptr<riser::Simulation> sim_ptr;
+  std::unique_ptr<riser::RunRecorder> recorder_ptr;
+  std::filesystem::path out;
+  if (!o.resume.empty()) {
+    // Resume: the scene comes from the checkpoint, exactly as it was run.
+    const std::string payload = riser::read_checkpoint_file(o.resume);
+    riser::ByteReader reader(payload);
+    source = riser::load_scene_source(reader);
+    scene = riser::parse_scene(source.text, source.source,
+                               std::filesystem::path(source.source).parent_path(), source.overrides);
+    if (o.until_s > 0.0) scene.end_time_s = o.until_s;
+    out = o.out.empty() ? std::filesystem::path(o.resume).parent_path() : std::filesystem::path(o.out);
+    if (out.empty()) out = ".";
+    try {
+      sim_ptr = std::make_unique<riser::Simulation>(scene, reader);
+      recorder_ptr = std::make_unique<riser::RunRecorder>(out, *sim_ptr, reader);
+    } catch (const riser::CheckpointError& e) {
+      throw riser::CheckpointError(fmt::format("{}: {}", o.resume, e.what()));
+    }
+    if (!reader.at_end())
+      throw riser::CheckpointError(fmt::format("{}: unexpected data after the recorder state", o.resume));
+    if (sim_ptr->time() >= scene.end_time_s * (1.0 - 1e-12))
+      throw riser::CheckpointError(fmt::format(
+          "{}: the checkpoint is at t = {:g} s, already at the end time {:g} s; pass --until to run longer",
+          o.resume, sim_ptr->time(), scene.end_time_s));
+  } else {
+    const std::filesystem::path file(o.scene);
+    source.source = std::filesystem::absolute(file).lexically_normal().string();
+    source.text = read_text(file);
+    source.overrides = o.overrides;
+    scene = riser::parse_scene(source.text, file.string(), file.parent_path(), o.overrides);
+    if (o.until_s > 0.0) scene.end_time_s = o.until_s;
+    out = o.out.empty() ? default_out_dir(scene, o.scene) : std::filesystem::path(o.out);
+    sim_ptr = std::make_unique<riser::Simulation>(scene);
+    recorder_ptr = std::make_unique<riser::RunRecorder>(out, *sim_ptr);
+  }
+  riser::Simulation& sim = *sim_ptr;
+  riser::RunRecorder& recorder = *recorder_ptr;
+  const std::filesystem::path checkpoint = out / kCheckpointName;
+  const auto checkpoint_every = scene.output.checkpoint_interval_s > 0.0
+                                    ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(
+                                                                     scene.output.checkpoint_interval_s / scene.dt_s)))
+                                    : 0;
   if (!o.quiet)
-    fmt::print(stderr, "riser: {} ({} particles, dt = {:g} s, to t = {:g} s; stages: {})\n",
-               scene.title, sim.particles().size(), scene.dt_s, scene.end_time_s,
+    fmt::print(stderr, "riser: {} ({} particles, dt = {:g} s, {} t = {:g} s; stages: {})\n", scene.title,
+               sim.particles().size(), scene.dt_s,
+               o.resume.empty() ? "to" : fmt::format("resumed at t = {:g} s, to", sim.time()), scene.end_time_s,
                fmt::join(sim.profile().names(), ", "));
 
   std::signal(SIGINT, on_interrupt);
@@ -70,6 +135,8 @@ int run(const RunOptions& o) {
       }
       sim.step();
       recorder.after_step(sim);
+      if (checkpoint_every > 0 && sim.steps() % checkpoint_every == 0)
+        write_checkpoint(checkpoint, source, sim, recorder);
       progress.update(sim.time(), sim.particles().size());
     }
   } catch (const riser::StepFailure& e) {
@@ -77,11 +144,14 @@ int run(const RunOptions& o) {
     status = kExitRunFailed;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  // A failed step leaves the state mid-step: keep the last good checkpoint then. The
+  // checkpoint comes before finish(), whose closing row a continued run must not repeat.
+  if (status != kExitRunFailed) write_checkpoint(checkpoint, source, sim, recorder);
   recorder.finish(sim, wall);
   if (status == 0) progress.finish(sim.time(), sim.particles().size());
   if (status == kExitInterrupted)
-    fmt::print(stderr, "\nriser: interrupted at t = {:g} s; outputs so far are in {}\n", sim.time(),
-               out.string());
+    fmt::print(stderr, "\nriser: interrupted at t = {:g} s; outputs so far are in {}; continue with: riser run --resume {}\n",
+               sim.time(), out.string(), checkpoint.string());
   if (!o.quiet && status == 0) {
     fmt::print(stderr, "riser: done in {:.2f} s wall; outputs in {}\n", wall, out.string());
     const auto& c = sim.event_counters();
@@ -110,9 +180,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   RunOptions opts;
-  auto add_scene_options = [&](CLI::App* cmd) {
+  auto add_scene_options = [&](CLI::App* cmd, bool required) {
     cmd->add_option("scene", opts.scene, "Scene file (TOML), e.g. presets/granular-gas.toml")
-        ->required()
+        ->required(required)
         ->check(CLI::ExistingFile);
     cmd->add_option("--set", opts.overrides,
                     "Override a scene key, dotted TOML path: --set collision.e=0.9 (repeatable)")
@@ -120,14 +190,17 @@ int main(int argc, char** argv) {
         ->allow_extra_args(false);
   };
   CLI::App* run_cmd = app.add_subcommand("run", "Run a scene and write its outputs");
-  add_scene_options(run_cmd);
+  add_scene_options(run_cmd, false);
+  run_cmd->add_option("--resume", opts.resume,
+                      "Continue a run from its checkpoint (OUT/checkpoint.rck) instead of a scene file")
+      ->check(CLI::ExistingFile);
   run_cmd->add_option("--until", opts.until_s, "Simulated end time in seconds (overrides time.end)")
       ->check(CLI::PositiveNumber);
   run_cmd->add_option("--out", opts.out, "Output directory (default: output.dir, or out/<scene name>)");
   run_cmd->add_flag("-q,--quiet", opts.quiet, "No progress output");
 
   CLI::App* check_cmd = app.add_subcommand("check", "Validate a scene file without running it");
-  add_scene_options(check_cmd);
+  add_scene_options(check_cmd, true);
 
   try {
     app.parse(argc, argv);
@@ -136,6 +209,18 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kExitBadInput;
   }
 
+  if (*run_cmd && opts.resume.empty() == opts.scene.empty()) {
+    std::fputs(opts.scene.empty() ? "riser: error: run: give a scene file, or --resume CHECKPOINT\n"
+                                          : "riser: error: run: give a scene file or --resume CHECKPOINT, not both\n",
+               stderr);
+    return kExitBadInput;
+  }
+  if (*run_cmd && !opts.resume.empty() && !opts.overrides.empty()) {
+    fmt::print(stderr,
+               "riser: error: run: --set cannot change a resumed run (it continues the checkpointed scene "
+               "exactly); use --until to run longer\n");
+    return kExitBadInput;
+  }
   try {
     if (*run_cmd) return run(opts);
     if (*check_cmd) return check(opts);
@@ -144,6 +229,9 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   } catch (const riser::PlacementError& e) {
     fmt::print(stderr, "riser: error: {}: {}\n", opts.scene, e.what());
+    return kExitBadInput;
+  } catch (const riser::CheckpointError& e) {
+    fmt::print(stderr, "riser: error: {}\n", e.what());
     return kExitBadInput;
   } catch (const riser::OutputError& e) {
     fmt::print(stderr, "riser: error: {}\n", e.what());

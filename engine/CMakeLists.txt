@@ -3,6 +3,7 @@
 add_library(riser_engine STATIC
   atomic_file.cpp
   calendar_queue.cpp
+  checkpoint.cpp
   cell_grid.cpp
   clusters.cpp
   collision_model.cpp
@@ -22,4 +23,4 @@ add_library(riser_engine STATIC
 target_include_directories(riser_engine PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(riser_engine
   PUBLIC fmt::fmt Eigen3::Eigen
-  PRIVATE riser_options tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  PRIVATE riser_options tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -414,4 +414,53 @@ void EventDriver::fail(const std::string& why, int particle) const {
       settings_.remedy.tc_s));
 }
 
+void EventDriver::save(ByteWriter& w) const {
+  w.tag("driver");
+  w.put(counters_);
+  w.put(now_);
+  w.put<std::uint8_t>(needs_rebuild_ ? 1 : 0);
+  if (needs_rebuild_) return;
+  w.put_vector(f_);
+  w.put_vector(head_);
+  w.put_vector(pred_);
+}
+
+void EventDriver::restore(ByteReader& r) {
+  r.expect_tag("driver");
+  counters_ = r.get<EventCounters>("the event counters");
+  now_ = r.get<double>("the event clock");
+  needs_rebuild_ = r.get<std::uint8_t>("the rebuild flag") != 0;
+  if (needs_rebuild_) return;
+  f_ = r.get_vector<Flight>("the flight records");
+  head_ = r.get_vector<int>("the neighbour-cell lists");
+  pred_ = r.get_vector<Prediction>("the predictions");
+  const int n = static_cast<int>(p_.size());
+  if (static_cast<int>(f_.size()) != n || static_cast<int>(pred_.size()) != n ||
+      static_cast<int>(head_.size()) != grid_.cell_count())
+    r.fail("the flight state", "its sizes do not match the particles and the neighbour cells");
+  auto slot_ok = [n](int j) { return j >= -1 && j < n; };
+  for (int c : head_)
+    if (!slot_ok(c)) r.fail("the neighbour-cell lists", "a slot out of range");
+  for (const Flight& q : f_)
+    if (!slot_ok(q.next) || q.cell < 0 || q.cell >= grid_.cell_count())
+      r.fail("the flight records", "a cell or slot out of range");
+  for (const Prediction& q : pred_)
+    if (q.partner < kNoPartner || q.partner >= n || q.cross_dir < 0 || q.cross_dir > 3)
+      r.fail("the predictions", "a partner out of range");
+  // Every slot on exactly one list, the list of its own cell (no cycles, no strays).
+  std::vector<char> seen(n, 0);
+  int listed = 0;
+  for (int c = 0; c < grid_.cell_count(); ++c)
+    for (int j = head_[c]; j >= 0; j = f_[j].next) {
+      if (seen[j] || f_[j].cell != c) r.fail("the neighbour-cell lists", "they are inconsistent");
+      seen[j] = 1;
+      ++listed;
+    }
+  if (listed != n) r.fail("the neighbour-cell lists", "some particles are on no list");
+  std::vector<double> keys(n);
+  for (int i = 0; i < n; ++i) keys[i] = next_time(i);
+  // The queue pops in (time, slot) order whatever its layout, so rebuilding it is exact.
+  heap_.build(keys);
+}
+
 }  // namespace riser

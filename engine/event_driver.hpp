@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/cell_grid.hpp"
+#include "engine/checkpoint_io.hpp"
 #include "engine/collapse_remedy.hpp"
 #include "engine/collision_model.hpp"
 #include "engine/domain.hpp"
@@ -70,6 +71,12 @@ class EventDriver {
   void set_wall_params(const CollisionParams& p) { settings_.wall = p; }
   void set_remedy(const CollapseRemedy& r) { settings_.remedy = r; }
   void set_spin(bool on) { settings_.spin = on; }
+
+  // Checkpoints: the counters, the clock and, when the predictions are still valid, the
+  // whole flight state, so that a resumed run pops the same events in the same order.
+  // restore() expects the particle arrays already restored and checks every index.
+  void save(ByteWriter& w) const;
+  void restore(ByteReader& r);
 
  private:
   static constexpr int kWallLeft = -1, kWallRight = -2, kWallBottom = -3, kWallTop = -4;

@@ -16,6 +16,9 @@ class Field2D {
   int nx() const { return nx_; }
   int ny() const { return ny_; }
   void fill(double v) { std::fill(data_.begin(), data_.end(), v); }
+  // Every entry, ghosts included, row by row (checkpoints).
+  const std::vector<double>& values() const { return data_; }
+  std::vector<double>& values() { return data_; }
 
  private:
   std::size_t offset(int i, int j) const {

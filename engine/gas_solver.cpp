@@ -446,4 +446,26 @@ double GasSolver::stable_dt() const {
   return 1.0 / (2.0 * nu * (1.0 / (dx_ * dx_) + 1.0 / (dy_ * dy_)) + rate);
 }
 
+void GasSolver::save(ByteWriter& w) const {
+  w.tag("gas");
+  w.put<std::int32_t>(grid_.nx);
+  w.put<std::int32_t>(grid_.ny);
+  for (const Field2D* f : {&p_, &rho_, &eps_, &eps_next_, &rho_old_, &eps_old_, &u_, &v_, &src_u_, &src_v_})
+    w.put_vector(f->values());
+}
+
+void GasSolver::restore(ByteReader& r) {
+  r.expect_tag("gas");
+  const auto nx = r.get<std::int32_t>("the gas grid");
+  const auto ny = r.get<std::int32_t>("the gas grid");
+  if (nx != grid_.nx || ny != grid_.ny) r.fail("the gas grid", "it differs from the scene's");
+  for (Field2D* f : {&p_, &rho_, &eps_, &eps_next_, &rho_old_, &eps_old_, &u_, &v_, &src_u_, &src_v_}) {
+    std::vector<double> values = r.get_vector<double>("a gas field");
+    if (values.size() != f->values().size()) r.fail("a gas field", "its size differs from the grid's");
+    f->values() = std::move(values);
+  }
+  // The pressure operator is rebuilt from the restored void fraction on the next step.
+  system_.reset();
+}
+
 }  // namespace riser

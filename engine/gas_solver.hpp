@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "engine/checkpoint_io.hpp"
 #include "engine/field2d.hpp"
 #include "engine/vec2.hpp"
 
@@ -92,6 +93,10 @@ class GasSolver {
 
   // Sum of eps rho over the cells, per unit slab depth (kg/m).
   double mass_per_depth() const;
+  // Checkpoints: every field of the state; restore() checks the grid matches.
+  void save(ByteWriter& w) const;
+  void restore(ByteReader& r);
+
   // The largest dt for which the explicit convection and diffusion are stable.
   double stable_dt() const;
 

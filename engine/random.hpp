@@ -3,8 +3,11 @@
 // library (std:: distributions are implementation-defined, so they are not used).
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <numbers>
 #include <random>
+#include <sstream>
+#include <string>
 
 namespace riser {
 
@@ -29,6 +32,28 @@ class Random {
     return r * std::cos(phi);
   }
   std::uint64_t next_u64() { return engine_(); }
+
+  // The complete state as text (the standard's portable form of the engine), for checkpoints.
+  std::string state() const {
+    std::ostringstream out;
+    out << engine_ << ' ' << has_spare_ << ' ' << std::hexfloat << spare_;
+    return out.str();
+  }
+  // Returns false, leaving this generator unchanged, if the text is not such a state.
+  bool set_state(const std::string& text) {
+    std::istringstream in(text);
+    std::mt19937_64 e;
+    bool has = false;
+    std::string spare;
+    if (!(in >> e >> has >> spare)) return false;
+    char* end = nullptr;
+    const double v = std::strtod(spare.c_str(), &end);
+    if (end == spare.c_str() || *end != '\0') return false;
+    engine_ = e;
+    has_spare_ = has;
+    spare_ = v;
+    return true;
+  }
 
  private:
   std::mt19937_64 engine_;

@@ -100,16 +100,76 @@ std::vector<double> axial_profile(const GasSolver& gas) {
 
 namespace {
 constexpr int kAxialBands = 10;  // axial solids profile columns in timeseries.csv
+// Profile samples are summed in units this long (BatchMeans); at the default sampling
+// interval of 1 ms a unit is 10 ms, far shorter than a batch of a 10 s window.
+constexpr std::size_t kSamplesPerUnit = 10;
 }
 
-RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir_(std::move(dir)) {
+void RunRecorder::create_dir() const {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
   if (ec) throw OutputError(fmt::format("cannot create output directory {}: {}", dir_.string(), ec.message()));
+}
+
+void RunRecorder::configure_intervals(const Simulation& sim) {
   const Scene& s = sim.scene();
   row_every_steps_ = steps_per(s.output.interval_s, s.dt_s);
   snapshot_every_steps_ = steps_per(s.output.particles_interval_s, s.dt_s);
   gas_every_steps_ = steps_per(s.output.gas_interval_s, s.dt_s);
+}
+
+RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim, ByteReader& r) : dir_(std::move(dir)) {
+  create_dir();
+  configure_intervals(sim);
+  r.expect_tag("recorder");
+  // The averaging window and batch size stay those the run started with.
+  sample_every_steps_ = r.get<std::uint64_t>("the sampling interval");
+  sample_from_step_ = r.get<std::uint64_t>("the averaging start");
+  const auto n_profiles = r.get<std::uint64_t>("the number of profiles");
+  if (n_profiles != (sim.scene().statistics.enabled && sim.gas() ? sim.scene().statistics.profile_heights_m.size() : 0))
+    r.fail("the profiles", "the scene asks for other profile heights");
+  for (std::uint64_t k = 0; k < n_profiles; ++k) profiles_.push_back(BatchMeans::restore(r));
+  const auto n_axial = r.get<std::uint64_t>("the axial profile flag");
+  if (n_axial > 1) r.fail("the axial profile", "more than one");
+  for (std::uint64_t k = 0; k < n_axial; ++k) axial_.push_back(BatchMeans::restore(r));
+  if (!profiles_.empty() && sample_every_steps_ == 0) r.fail("the sampling interval", "zero");
+  for (const BatchMeans& b : profiles_)
+    if (b.width() != static_cast<std::size_t>(sim.gas()->grid().nx)) r.fail("the profiles", "another grid width");
+  for (const BatchMeans& b : axial_)
+    if (!sim.gas() || b.width() != static_cast<std::size_t>(sim.gas()->grid().ny))
+      r.fail("the axial profile", "another grid height");
+  removed_at_last_row_ = r.get<std::uint64_t>("the removal count at the last row");
+  time_at_last_row_ = r.get<double>("the time of the last row");
+  last_row_step_ = r.get<std::uint64_t>("the step of the last row");
+  snapshots_ = r.get<std::int32_t>("the snapshot count");
+  gas_snapshots_ = r.get<std::int32_t>("the gas snapshot count");
+  clusters_csv_ = r.get_string("the cluster records");
+  wall_velocity_counts_ = r.get_vector<double>("the wall-cluster histogram");
+  timeseries_ = r.get_string("the time series");
+}
+
+void RunRecorder::save(ByteWriter& w) const {
+  w.tag("recorder");
+  w.put(sample_every_steps_);
+  w.put(sample_from_step_);
+  w.put<std::uint64_t>(profiles_.size());
+  for (const BatchMeans& b : profiles_) b.save(w);
+  w.put<std::uint64_t>(axial_.size());
+  for (const BatchMeans& b : axial_) b.save(w);
+  w.put(removed_at_last_row_);
+  w.put(time_at_last_row_);
+  w.put(last_row_step_);
+  w.put<std::int32_t>(snapshots_);
+  w.put<std::int32_t>(gas_snapshots_);
+  w.put_string(clusters_csv_);
+  w.put_vector(wall_velocity_counts_);
+  w.put_string(timeseries_);
+}
+
+RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir_(std::move(dir)) {
+  create_dir();
+  configure_intervals(sim);
+  const Scene& s = sim.scene();
   timeseries_ =
       "time_s,particles,kinetic_translational_j,kinetic_rotational_j,"
       "granular_temperature_m2_s2,momentum_x_kg_m_s,momentum_y_kg_m_s,collisions_pp,"
@@ -129,13 +189,10 @@ RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir
     const double from = s.statistics.average_from_s.value_or(0.5 * s.end_time_s);
     sample_every_steps_ = steps_per(s.statistics.interval_s, s.dt_s);
     sample_from_step_ = static_cast<std::uint64_t>(std::llround(from / s.dt_s));
-    const auto end_step = static_cast<std::uint64_t>(std::llround(s.end_time_s / s.dt_s));
-    const std::uint64_t samples =
-        end_step > sample_from_step_ ? (end_step - sample_from_step_) / sample_every_steps_ : 0;
-    const std::size_t per_batch = std::max<std::uint64_t>(1, samples / s.statistics.batches);
+    // Units of kSamplesPerUnit samples, grouped into statistics.batches batches at the end.
     for (std::size_t k = 0; k < s.statistics.profile_heights_m.size(); ++k)
-      profiles_.emplace_back(static_cast<std::size_t>(sim.gas()->grid().nx), per_batch);
-    axial_.emplace_back(static_cast<std::size_t>(sim.gas()->grid().ny), per_batch);
+      profiles_.emplace_back(static_cast<std::size_t>(sim.gas()->grid().nx), kSamplesPerUnit);
+    axial_.emplace_back(static_cast<std::size_t>(sim.gas()->grid().ny), kSamplesPerUnit);
   }
 }
 
@@ -166,18 +223,20 @@ void RunRecorder::write_profiles(const Simulation& sim) const {
   const auto& st = sim.scene().statistics;
   const GasSolver& gas = *sim.gas();
   for (const BatchMeans& a : axial_) {
-    const auto mean = a.mean(), err = a.standard_error();
-    std::string out = fmt::format("# row-averaged solids fraction; {} batches from t = {} s\n", a.batches(),
-                                  st.average_from_s.value_or(0.5 * sim.scene().end_time_s));
+    const auto nb = static_cast<std::size_t>(st.batches);
+    const auto mean = a.mean(nb), err = a.standard_error(nb);
+    std::string out = fmt::format("# row-averaged solids fraction; {} batches from t = {} s\n", a.batches(nb),
+                                  averaging_start_s(sim));
     out += "y_m,solids_fraction,standard_error\n";
     for (int j = 0; j < gas.grid().ny; ++j) out += fmt::format("{},{},{}\n", (j + 0.5) * gas.dy(), mean[j], err[j]);
     write_file_atomically(dir_ / "axial_profile.csv", out);
   }
   for (std::size_t k = 0; k < profiles_.size(); ++k) {
-    const auto mean = profiles_[k].mean(), err = profiles_[k].standard_error();
+    const auto nb = static_cast<std::size_t>(st.batches);
+    const auto mean = profiles_[k].mean(nb), err = profiles_[k].standard_error(nb);
     std::string out = fmt::format("# lateral solids fraction at y = {} m; {} batches from t = {} s\n",
-                                  st.profile_heights_m[k], profiles_[k].batches(),
-                                  st.average_from_s.value_or(0.5 * sim.scene().end_time_s));
+                                  st.profile_heights_m[k], profiles_[k].batches(nb),
+                                  averaging_start_s(sim));
     out += "x_m,solids_fraction,standard_error\n";
     for (int i = 0; i < gas.grid().nx; ++i)
       out += fmt::format("{},{},{}\n", (i + 0.5) * gas.dx(), mean[i], err[i]);

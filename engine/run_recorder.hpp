@@ -15,6 +15,11 @@ namespace riser {
 class RunRecorder {
  public:
   RunRecorder(std::filesystem::path dir, const Simulation& sim);
+  // Continues the recording of a resumed run (the state saved by save()); writes nothing yet.
+  RunRecorder(std::filesystem::path dir, const Simulation& sim, ByteReader& checkpoint);
+
+  // The rows and the statistics gathered so far, for a checkpoint.
+  void save(ByteWriter& w) const;
 
   // Call after every step; records a row or a snapshot when one is due.
   void after_step(const Simulation& sim);
@@ -22,8 +27,14 @@ class RunRecorder {
   void finish(const Simulation& sim, double wall_time_s);
 
   const std::filesystem::path& dir() const { return dir_; }
+  // When the profile averages begin (fixed when the run starts; a resumed run keeps it).
+  double averaging_start_s(const Simulation& sim) const {
+    return static_cast<double>(sample_from_step_) * sim.scene().dt_s;
+  }
 
  private:
+  void create_dir() const;
+  void configure_intervals(const Simulation& sim);
   void record_row(const Simulation& sim);
   void write_timeseries() const;
   void write_snapshot(const Simulation& sim);

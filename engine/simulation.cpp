@@ -108,6 +108,70 @@ Simulation::Simulation(const Scene& scene, ParticleArrays initial)
   build_stages();
 }
 
+Simulation::Resumed Simulation::read_resumed(const Scene& scene, ByteReader& r) {
+  r.expect_tag("simulation");
+  Resumed parts{scene, {}, &r};
+  parts.scene.engine.cell_size_m = r.get<double>("the neighbour-cell size");
+  parts.scene.engine.max_events_per_step = r.get<std::uint64_t>("the event cap");
+  if (!(parts.scene.engine.cell_size_m > 0.0) || parts.scene.engine.max_events_per_step == 0)
+    r.fail("the engine settings", "impossible values");
+  ParticleArrays& p = parts.particles;
+  for (auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.omega, &p.radius, &p.mass, &p.inertia, &p.last_collision_s})
+    *v = r.get_vector<double>("the particle arrays");
+  p.id = r.get_vector<std::uint64_t>("the particle ids");
+  const std::size_t n = p.id.size();
+  for (auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.omega, &p.radius, &p.mass, &p.inertia, &p.last_collision_s})
+    if (v->size() != n) r.fail("the particle arrays", "they differ in length");
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(p.radius[i] > 0.0) || 2.0 * p.radius[i] > parts.scene.engine.cell_size_m || !std::isfinite(p.x[i]) ||
+        !std::isfinite(p.y[i]) || !(p.mass[i] > 0.0))
+      r.fail("the particle arrays", "a particle with an impossible size, mass or position");
+  return parts;
+}
+
+Simulation::Simulation(const Scene& scene, ByteReader& checkpoint)
+    : Simulation(read_resumed(scene, checkpoint)) {}
+
+Simulation::Simulation(Resumed&& parts) : Simulation(parts.scene, std::move(parts.particles)) {
+  ByteReader& r = *parts.reader;
+  steps_ = r.get<std::uint64_t>("the step count");
+  removed_ = r.get<std::uint64_t>("the removed count");
+  fed_ = r.get<std::uint64_t>("the fed count");
+  next_id_ = r.get<std::uint64_t>("the next particle id");
+  feed_due_ = r.get<double>("the feed remainder");
+  if (!feed_rng_.set_state(r.get_string("the feed random state")))
+    r.fail("the feed random state", "it is not a generator state");
+  driver_.restore(r);
+  const bool has_gas = r.get<std::uint8_t>("the gas flag") != 0;
+  if (has_gas != static_cast<bool>(gas_)) r.fail("the gas", "the scene and the checkpoint disagree on a gas phase");
+  if (gas_) {
+    gas_->restore(r);
+    gas_report_ = r.get<GasStepReport>("the last gas report");
+  }
+}
+
+void Simulation::save(ByteWriter& w) const {
+  w.tag("simulation");
+  w.put(driver_.settings().cell_size_m);
+  w.put(driver_.settings().max_events_per_step);
+  const ParticleArrays& p = particles_;
+  for (const auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.omega, &p.radius, &p.mass, &p.inertia, &p.last_collision_s})
+    w.put_vector(*v);
+  w.put_vector(p.id);
+  w.put(steps_);
+  w.put(removed_);
+  w.put(fed_);
+  w.put(next_id_);
+  w.put(feed_due_);
+  w.put_string(feed_rng_.state());
+  driver_.save(w);
+  w.put<std::uint8_t>(gas_ ? 1 : 0);
+  if (gas_) {
+    gas_->save(w);
+    w.put(gas_report_);
+  }
+}
+
 void Simulation::build_stages() {
   // MODEL.md 3: (1) gas, (2) external forces, (3) free flight with collisions,
   // (4) feed and removal. Stages a scene does not need are left out.

@@ -25,6 +25,12 @@ class Simulation {
   // Places the scene's initial particles (throws PlacementError if impossible).
   explicit Simulation(const Scene& scene);
   Simulation(const Scene& scene, ParticleArrays initial);
+  // Continues a run from a checkpoint written by save() for this scene. Throws
+  // CheckpointError if the data is damaged or belongs to another scene.
+  Simulation(const Scene& scene, ByteReader& checkpoint);
+
+  // Everything the run needs to continue exactly: particles, gas, feed, counters.
+  void save(ByteWriter& w) const;
 
   // Advances by one dt through every stage.
   void step();
@@ -50,6 +56,16 @@ class Simulation {
   void set_collision_params(const CollisionParams& particle, const CollisionParams& wall);
 
  private:
+  // The parts of a checkpoint needed before construction: the particles and the settings
+  // derived from the initial particles (the neighbour cells), so that they are the same.
+  struct Resumed {
+    Scene scene;
+    ParticleArrays particles;
+    ByteReader* reader;
+  };
+  static Resumed read_resumed(const Scene& scene, ByteReader& r);
+  explicit Simulation(Resumed&& parts);
+
   enum class StageKind {
     void_fraction,
     gas_solve,

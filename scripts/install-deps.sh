@@ -4,7 +4,7 @@
 set -euo pipefail
 
 core=(build-essential cmake pkg-config
-      libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev libeigen3-dev
+      zlib1g-dev libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev libeigen3-dev
       libgtest-dev libgmock-dev libbenchmark-dev)
 
 want=("${core[@]}")

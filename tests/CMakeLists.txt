@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(engine_tests
   test_batch_means.cpp
   test_bouncing_ball.cpp
+  test_checkpoint.cpp
   test_clusters.cpp
   test_collision_model.cpp
   test_collision_time.cpp
@@ -21,7 +22,8 @@ add_executable(engine_tests
   test_wall_impacts.cpp
 )
 target_link_libraries(engine_tests PRIVATE riser_engine riser_options GTest::gtest_main)
-target_compile_definitions(engine_tests PRIVATE RISER_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
+target_compile_definitions(engine_tests PRIVATE RISER_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets"
+                                                RISER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(cli_tests test_cli.cpp)

@@ -156,7 +156,7 @@ TEST(Cli, LateralProfilesWithErrorBars) {
   const auto dir = temp_dir("profile");
   const auto r = riser("run " + std::string(RISER_TEST_DATA_DIR) + "/mini-riser.toml -q --out " + dir.string() +
                        " --set statistics.profile_heights=[0.02,0.05] --set statistics.average_from=0.004"
-                       " --set statistics.batches=4");
+                       " --set statistics.batches=4 --set statistics.interval=1e-4");
   ASSERT_EQ(r.status, 0) << r.output;
   for (const char* f : {"profile_0.020m.csv", "profile_0.050m.csv"}) {
     std::ifstream in(dir / f);
@@ -218,6 +218,75 @@ TEST(Cli, SteadyFedRiserPassesItsFeedThroughTheOutlet) {
     ++checked;
   }
   EXPECT_GE(checked, 3);
+}
+
+std::string slurp_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Cli, ResumedRunMatchesTheUninterruptedOne) {
+  // The teaching riser (gas, feed, outflow, statistics): 0 -> 0.1 s in one run, with
+  // checkpoints along the way, against 0 -> 0.05 s resumed to 0.1 s.
+  const std::string scene = std::string(RISER_PRESETS_DIR) + "/riser-section.toml";
+  const std::string common = " -q --set statistics.average_from=0.02";
+  const auto whole = temp_dir("resume_whole"), part = temp_dir("resume_part");
+  ASSERT_EQ(riser("run " + scene + common + " --set output.checkpoint_interval=0.013 --until 0.1 --out " +
+                  whole.string()).status, 0);
+  ASSERT_EQ(riser("run " + scene + common + " --until 0.05 --out " + part.string()).status, 0);
+  ASSERT_TRUE(fs::exists(part / "checkpoint.rck"));
+  const auto r = riser("run --resume " + (part / "checkpoint.rck").string() + " --until 0.1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("resumed at t = 0.05 s"), std::string::npos) << r.output;
+  for (const char* f : {"particles.csv", "timeseries.csv", "gas.csv", "profile_0.200m.csv", "clusters.csv"})
+    EXPECT_EQ(slurp_file(whole / f), slurp_file(part / f)) << f;
+}
+
+TEST(Cli, InterruptWritesACheckpointThatResumes) {
+  const auto dir = temp_dir("interrupt");
+  // SIGINT after a moment: the outputs so far and a checkpoint, exit 130.
+  const auto r = riser("run " + kPreset + " --until 1000 --out " + dir.string() + " 2>&1 & pid=$!; sleep 1; kill -INT $pid; wait $pid");
+  EXPECT_EQ(r.status, 130) << r.output;
+  EXPECT_NE(r.output.find("--resume"), std::string::npos) << r.output;
+  ASSERT_TRUE(fs::exists(dir / "checkpoint.rck"));
+  std::ifstream in(dir / "summary.json");
+  const double stopped = nlohmann::json::parse(in)["sim_time_s"].get<double>();
+  const auto resumed = riser("run --resume " + (dir / "checkpoint.rck").string() + " -q --until " +
+                             std::to_string(stopped + 0.01));
+  EXPECT_EQ(resumed.status, 0) << resumed.output;
+  std::ifstream in2(dir / "summary.json");
+  EXPECT_NEAR(nlohmann::json::parse(in2)["sim_time_s"].get<double>(), stopped + 0.01, 1e-9);
+}
+
+TEST(Cli, BadCheckpointsAreRefusedWithExit2) {
+  const auto dir = temp_dir("bad_checkpoint");
+  ASSERT_EQ(riser("run " + kPreset + " --until 0.01 -q --out " + dir.string()).status, 0);
+  const std::string good = slurp_file(dir / "checkpoint.rck");
+  auto attempt = [&](const std::string& content) {
+    std::ofstream(dir / "bad.rck", std::ios::binary) << content;
+    return riser("run --resume " + (dir / "bad.rck").string() + " --until 0.02 -q");
+  };
+  auto r = attempt(good.substr(0, good.size() / 2));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("truncated"), std::string::npos) << r.output;
+  std::string corrupt = good;
+  corrupt[good.size() / 2] ^= 0x01;
+  r = attempt(corrupt);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("checksum"), std::string::npos) << r.output;
+  std::string other = good;
+  other[8] = 2;  // format version 2
+  r = attempt(other);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("version 2"), std::string::npos) << r.output;
+  r = riser("run --resume " + (dir / "checkpoint.rck").string() + " --set collision.e=0.5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--set"), std::string::npos) << r.output;
+  r = riser("run --resume " + (dir / "checkpoint.rck").string() + " -q --until 0.01");  // already there
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--until"), std::string::npos) << r.output;
 }
 
 TEST(Cli, CheckValidatesWithoutRunning) {

@@ -1,0 +1,34 @@
+#pragma once
+// Checkpoint files (issue 4): everything a run needs to continue exactly where it stopped.
+//
+// Layout: the magic "RISERCKP", a format version (uint32), a byte-order mark (uint32
+// 0x01020304 as written), the payload length (uint64), the payload's CRC-32 (zlib), then
+// the payload. A truncated file, a checksum mismatch, another format version or byte order
+// is refused with a message that says which. Files are written atomically.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/checkpoint_io.hpp"
+
+namespace riser {
+
+inline constexpr std::uint32_t kCheckpointVersion = 1;
+
+// What a resumed run needs to rebuild its scene: the scene file's text, where it was (for
+// messages and relative paths) and the overrides it was run with.
+struct CheckpointScene {
+  std::string source;
+  std::string text;
+  std::vector<std::string> overrides;
+};
+
+void write_checkpoint_file(const std::filesystem::path& path, const std::string& payload);
+// Returns the payload; throws CheckpointError naming the file and the problem.
+std::string read_checkpoint_file(const std::filesystem::path& path);
+
+void save_scene_source(ByteWriter& w, const CheckpointScene& s);
+CheckpointScene load_scene_source(ByteReader& r);
+
+}  // namespace riser
