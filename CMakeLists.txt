@@ -16,6 +16,7 @@ option(RISER_WERROR "Treat warnings as errors" ON)
 option(RISER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RISER_BUILD_TESTS "Build the test suite" ON)
 option(RISER_BUILD_BENCH "Build the benchmarks" ON)
+option(RISER_BUILD_RENDER "Build render/ (VTK) and the headless renderer" ON)
 
 # Warnings and sanitizers are target options (riser_options), not global flags.
 add_library(riser_options INTERFACE)
@@ -35,7 +36,21 @@ find_package(ZLIB REQUIRED)
 
 configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/engine/version.hpp @ONLY)
 
+if(RISER_BUILD_RENDER)
+  # Debian 12's VTK 9.1 needs C and MPI::MPI_C before find_package(VTK) (issue 5).
+  enable_language(C)
+  find_package(MPI REQUIRED COMPONENTS C)
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonColor FiltersSources FiltersCore ImagingCore IOImage IOXML
+    RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
+    RenderingContext2D RenderingContextOpenGL2 ChartsCore ViewsContext2D InteractionStyle)
+  set(RISER_VTK_LIBRARIES ${VTK_LIBRARIES})
+endif()
+
 add_subdirectory(engine)
+if(RISER_BUILD_RENDER)
+  add_subdirectory(render)
+endif()
 add_subdirectory(app)
 
 if(RISER_BUILD_TESTS)

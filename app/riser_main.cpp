@@ -17,6 +17,10 @@
 #include <fmt/format.h>
 
 #include "app/progress.hpp"
+#include "app/run_setup.hpp"
+#ifdef RISER_WITH_RENDER
+#include "app/render_command.hpp"
+#endif
 #include "engine/atomic_file.hpp"
 #include "engine/checkpoint.hpp"
 #include "engine/event_driver.hpp"
@@ -32,8 +36,6 @@ constexpr int kExitRunFailed = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitInterrupted = 130;
 
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_interrupt(int) { g_interrupted = true; }
 
 struct RunOptions {
   std::string scene;
@@ -43,16 +45,6 @@ struct RunOptions {
   std::string resume;
   bool quiet = false;
 };
-
-constexpr const char* kCheckpointName = "checkpoint.rck";
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw riser::SceneError({fmt::format("{}: cannot open the scene file", file.string())});
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
-}
 
 // The checkpoint: the scene's text and overrides, then the simulation and the recorder.
 void write_checkpoint(const std::filesystem::path& path, const riser::CheckpointScene& source,
@@ -64,53 +56,31 @@ void write_checkpoint(const std::filesystem::path& path, const riser::Checkpoint
   riser::write_checkpoint_file(path, w.bytes());
 }
 
-std::filesystem::path default_out_dir(const riser::Scene& s, const std::string& scene_file) {
-  if (!s.output.dir.empty()) return s.output.dir;
-  return std::filesystem::path("out") / std::filesystem::path(scene_file).stem();
-}
-
 int run(const RunOptions& o) {
-  riser::CheckpointScene source;
-  riser::Scene scene;
-  std::unique_ptr<riser::Simulation> sim_ptr;
-  std::unique_ptr<riser::RunRecorder> recorder_ptr;
+  riser::app::RunSetup setup = o.resume.empty() ? riser::app::start_from_scene(o.scene, o.overrides, o.until_s)
+                                                 : riser::app::resume_from_checkpoint(o.resume, o.until_s);
+  const riser::Scene& scene = setup.scene;
+  const riser::CheckpointScene& source = setup.source;
   std::filesystem::path out;
-  if (!o.resume.empty()) {
-    // Resume: the scene comes from the checkpoint, exactly as it was run.
-    const std::string payload = riser::read_checkpoint_file(o.resume);
-    riser::ByteReader reader(payload);
-    source = riser::load_scene_source(reader);
-    scene = riser::parse_scene(source.text, source.source,
-                               std::filesystem::path(source.source).parent_path(), source.overrides);
-    if (o.until_s > 0.0) scene.end_time_s = o.until_s;
+  std::unique_ptr<riser::RunRecorder> recorder_ptr;
+  if (setup.rest) {
     out = o.out.empty() ? std::filesystem::path(o.resume).parent_path() : std::filesystem::path(o.out);
     if (out.empty()) out = ".";
     try {
-      sim_ptr = std::make_unique<riser::Simulation>(scene, reader);
-      recorder_ptr = std::make_unique<riser::RunRecorder>(out, *sim_ptr, reader);
+      recorder_ptr = std::make_unique<riser::RunRecorder>(out, *setup.sim, *setup.rest);
     } catch (const riser::CheckpointError& e) {
       throw riser::CheckpointError(fmt::format("{}: {}", o.resume, e.what()));
     }
-    if (!reader.at_end())
+    if (!setup.rest->at_end())
       throw riser::CheckpointError(fmt::format("{}: unexpected data after the recorder state", o.resume));
-    if (sim_ptr->time() >= scene.end_time_s * (1.0 - 1e-12))
-      throw riser::CheckpointError(fmt::format(
-          "{}: the checkpoint is at t = {:g} s, already at the end time {:g} s; pass --until to run longer",
-          o.resume, sim_ptr->time(), scene.end_time_s));
   } else {
-    const std::filesystem::path file(o.scene);
-    source.source = std::filesystem::absolute(file).lexically_normal().string();
-    source.text = read_text(file);
-    source.overrides = o.overrides;
-    scene = riser::parse_scene(source.text, file.string(), file.parent_path(), o.overrides);
-    if (o.until_s > 0.0) scene.end_time_s = o.until_s;
-    out = o.out.empty() ? default_out_dir(scene, o.scene) : std::filesystem::path(o.out);
-    sim_ptr = std::make_unique<riser::Simulation>(scene);
-    recorder_ptr = std::make_unique<riser::RunRecorder>(out, *sim_ptr);
+    out = o.out.empty() ? riser::app::default_out_dir(scene, o.scene) : std::filesystem::path(o.out);
+    recorder_ptr = std::make_unique<riser::RunRecorder>(out, *setup.sim);
   }
+  std::unique_ptr<riser::Simulation>& sim_ptr = setup.sim;
   riser::Simulation& sim = *sim_ptr;
   riser::RunRecorder& recorder = *recorder_ptr;
-  const std::filesystem::path checkpoint = out / kCheckpointName;
+  const std::filesystem::path checkpoint = out / riser::app::kCheckpointName;
   const auto checkpoint_every = scene.output.checkpoint_interval_s > 0.0
                                     ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(
                                                                      scene.output.checkpoint_interval_s / scene.dt_s)))
@@ -121,15 +91,14 @@ int run(const RunOptions& o) {
                o.resume.empty() ? "to" : fmt::format("resumed at t = {:g} s, to", sim.time()), scene.end_time_s,
                fmt::join(sim.profile().names(), ", "));
 
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
+  riser::app::install_interrupt_handler();
   riser::app::Progress progress(sim.time(), scene.end_time_s, !o.quiet);
   const auto wall_start = std::chrono::steady_clock::now();
   const auto target = static_cast<std::uint64_t>(std::llround(scene.end_time_s / scene.dt_s));
   int status = 0;
   try {
     while (sim.steps() < target) {
-      if (g_interrupted) {
+      if (riser::app::interrupted()) {
         status = kExitInterrupted;
         break;
       }
@@ -201,6 +170,10 @@ int main(int argc, char** argv) {
 
   CLI::App* check_cmd = app.add_subcommand("check", "Validate a scene file without running it");
   add_scene_options(check_cmd, true);
+#ifdef RISER_WITH_RENDER
+  riser::app::RenderOptions render_opts;
+  CLI::App* render_cmd = riser::app::add_render_command(app, render_opts);
+#endif
 
   try {
     app.parse(argc, argv);
@@ -223,6 +196,9 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run_cmd) return run(opts);
+#ifdef RISER_WITH_RENDER
+    if (*render_cmd) return riser::app::run_render(render_opts);
+#endif
     if (*check_cmd) return check(opts);
   } catch (const riser::SceneError& e) {
     for (const auto& p : e.problems()) fmt::print(stderr, "riser: error: {}\n", p);

@@ -18,6 +18,7 @@ add_library(riser_engine STATIC
   run_recorder.cpp
   scene_loader.cpp
   simulation.cpp
+  snapshot.cpp
   void_fraction.cpp
 )
 target_include_directories(riser_engine PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)

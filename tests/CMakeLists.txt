@@ -38,3 +38,12 @@ gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 add_executable(long_validations long_validations.cpp)
 target_link_libraries(long_validations PRIVATE riser_engine riser_options GTest::gtest_main)
 gtest_discover_tests(long_validations DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 1200)
+
+# The render library through OSMesa, with DISPLAY unset: it must not need an X server.
+if(RISER_BUILD_RENDER)
+  add_executable(render_tests test_render.cpp)
+  target_link_libraries(render_tests PRIVATE riser_render riser_osmesa riser_options GTest::gtest_main)
+  target_compile_definitions(render_tests PRIVATE RISER_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+  vtk_module_autoinit(TARGETS render_tests MODULES ${RISER_VTK_LIBRARIES})
+  gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS render)
+endif()
