@@ -19,6 +19,7 @@
 #include "app/progress.hpp"
 #include "app/run_setup.hpp"
 #ifdef RISER_WITH_RENDER
+#include "app/plot_command.hpp"
 #include "app/render_command.hpp"
 #endif
 #include "engine/atomic_file.hpp"
@@ -173,6 +174,8 @@ int main(int argc, char** argv) {
 #ifdef RISER_WITH_RENDER
   riser::app::RenderOptions render_opts;
   CLI::App* render_cmd = riser::app::add_render_command(app, render_opts);
+  riser::app::PlotOptions plot_opts;
+  CLI::App* plot_cmd = riser::app::add_plot_command(app, plot_opts);
 #endif
 
   try {
@@ -198,6 +201,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return run(opts);
 #ifdef RISER_WITH_RENDER
     if (*render_cmd) return riser::app::run_render(render_opts);
+    if (*plot_cmd) return riser::app::run_plot(plot_opts);
 #endif
     if (*check_cmd) return check(opts);
   } catch (const riser::SceneError& e) {

@@ -1,7 +1,9 @@
 # render/: the VTK scene of particles and gas fields, pictures, plots and ParaView files.
 # Depends on engine/ and VTK, never on Qt.
 add_library(riser_render STATIC
+  charts.cpp
   color_maps.cpp
+  csv_table.cpp
   image_io.cpp
   movie.cpp
   quantities.cpp

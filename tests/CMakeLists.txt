@@ -32,6 +32,9 @@ target_compile_definitions(cli_tests PRIVATE RISER_CLI="$<TARGET_FILE:riser>"
                                              RISER_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets"
                                              RISER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 add_dependencies(cli_tests riser)
+if(RISER_BUILD_RENDER)
+  target_compile_definitions(cli_tests PRIVATE RISER_WITH_RENDER=1)
+endif()
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
 # The long physics validations: `make test-long` (ctest -L long); `make test` leaves them out.

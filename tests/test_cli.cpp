@@ -21,8 +21,12 @@ struct Result {
   std::string output;  // stdout and stderr together
 };
 
-Result riser(const std::string& args) {
-  const std::string cmd = std::string(RISER_CLI) + " " + args + " 2>&1";
+Result shell(const std::string& cmd);
+
+Result riser(const std::string& args) { return shell(std::string(RISER_CLI) + " " + args); }
+
+Result shell(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   FILE* pipe = ::popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf{};
@@ -288,6 +292,64 @@ TEST(Cli, BadCheckpointsAreRefusedWithExit2) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--until"), std::string::npos) << r.output;
 }
+
+#ifdef RISER_WITH_RENDER
+int ffprobe_frame_count(const fs::path& movie) {
+  const std::string cmd = "ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames "
+                          "-of default=nokey=1:noprint_wrappers=1 " + movie.string();
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  int frames = -1;
+  if (pipe && std::fscanf(pipe, "%d", &frames) != 1) frames = -1;
+  if (pipe) ::pclose(pipe);
+  return frames;
+}
+
+TEST(CliRender, FramesAndAMovieWithoutADisplay) {
+  const auto dir = temp_dir("render");
+  const auto r = shell("env -u DISPLAY " + std::string(RISER_CLI) + " render " +
+                       std::string(RISER_TEST_DATA_DIR) + "/mini-riser.toml --until 0.01 --every 0.002 --size 320x180 "
+                       "--frames " + (dir / "frames").string() + " --movie " + (dir / "movie.mp4").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  // Frames at t = 0, 0.002, ..., 0.01.
+  for (int k = 0; k < 6; ++k)
+    EXPECT_TRUE(fs::exists(dir / "frames" / ("frame_0000" + std::to_string(k) + ".png"))) << k;
+  EXPECT_FALSE(fs::exists(dir / "frames" / "frame_00006.png"));
+  EXPECT_EQ(ffprobe_frame_count(dir / "movie.mp4"), 6);
+  EXPECT_FALSE(fs::exists(dir / "movie.partial.mp4"));
+}
+
+TEST(CliRender, BadOptionsAreRefusedWithExit2) {
+  const auto dir = temp_dir("render_bad");
+  const std::string base = "render " + std::string(RISER_TEST_DATA_DIR) + "/mini-riser.toml --until 0.001 --frames " +
+                           dir.string();
+  auto r = riser(base + " --field density");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("solids_fraction"), std::string::npos) << r.output;  // lists the choices
+  r = riser(base + " --size 12x12");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--size"), std::string::npos) << r.output;
+  r = riser(base + " --color hue");
+  EXPECT_EQ(r.status, 2);
+  r = riser(base + " --zoom-at middle");
+  EXPECT_EQ(r.status, 2);
+}
+
+TEST(CliRender, PlotsOfRunOutputs) {
+  const auto run = temp_dir("plot_run");
+  ASSERT_EQ(riser("run " + std::string(RISER_TEST_DATA_DIR) + "/mini-riser.toml -q --out " + run.string() +
+                  " --set statistics.profile_heights=[0.02] --set statistics.average_from=0.004"
+                  " --set statistics.interval=1e-4").status, 0);
+  for (const std::string kind : {"profile", "timeseries", "axial"}) {
+    const fs::path png = run / (kind + ".png");
+    const auto r = riser("plot " + kind + " " + run.string() + " " + run.string() + " --height 0.02 -o " + png.string());
+    EXPECT_EQ(r.status, 0) << kind << r.output;
+    EXPECT_GT(fs::file_size(png), 2000u) << kind;
+  }
+  const auto bad = riser("plot timeseries " + run.string() + " --left no_such_column -o " + (run / "x.png").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("no_such_column"), std::string::npos) << bad.output;
+}
+#endif
 
 TEST(Cli, CheckValidatesWithoutRunning) {
   auto r = riser("check " + kPreset);

@@ -1,0 +1,29 @@
+#pragma once
+// `riser plot`: the paper's figures from run outputs, as PNG through OSMesa (issue 5).
+//   riser plot profile RUN... [--height 0.2] --out FILE.png      lateral solids profiles
+//   riser plot timeseries RUN... [--left COL] [--right COL] --out FILE.png
+//   riser plot axial RUN... --out FILE.png                        axial solids profiles
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace riser::app {
+
+struct PlotOptions {
+  std::string kind;  // profile, timeseries, axial
+  std::vector<std::string> runs;
+  std::vector<std::string> labels;
+  std::string out;
+  std::string title;
+  std::string size = "1000x650";
+  double height_m = 0.2;
+  std::string left = "solids_holdup_kg_m", right = "pressure_drop_pa";
+};
+
+CLI::App* add_plot_command(CLI::App& app, PlotOptions& o);
+int run_plot(const PlotOptions& o);
+
+}  // namespace riser::app
