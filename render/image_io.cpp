@@ -23,6 +23,7 @@ vtkSmartPointer<vtkImageData> capture(vtkRenderWindow* window) {
   grab->SetInput(window);
   grab->SetInputBufferTypeToRGB();
   grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();  // the caller has just rendered; a second render would double the cost
   grab->Update();
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->DeepCopy(grab->GetOutput());

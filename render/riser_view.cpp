@@ -81,16 +81,37 @@ void style_bar(vtkScalarBarActor* bar) {
 
 }  // namespace
 
+// A colour map kept while its map and range stay the same: a new lookup table makes VTK
+// rebuild colour textures and the scalar bar's labels, which costs more than the frame.
+struct CachedMap {
+  vtkSmartPointer<vtkColorTransferFunction> lut;
+  ColorMap map = ColorMap::viridis;
+  Range range{0.0, 0.0};
+  bool get(ColorMap m, Range r) {
+    if (lut && m == map && r.low == range.low && r.high == range.high) return false;
+    lut = make_color_map(m, r.low, r.high);
+    map = m;
+    range = r;
+    return true;
+  }
+};
+
 struct RiserView::Impl {
   vtkRenderWindow* window;
   ViewOptions options;
-  double zoom_center = 0.0;
+  double zoom_center = 0.0, zoom_y0 = 0.0, zoom_y1 = 0.0;
+  CachedMap particle_map, field_map;
+  std::string last_text;
 
   vtkNew<vtkRenderer> strip, zoom, panel;
-  // Particles: one poly data, two mappers (the strip enlarges sub-pixel disks).
-  vtkNew<vtkPolyData> particles;
-  vtkNew<vtkPoints> particle_points;
-  vtkNew<vtkFloatArray> particle_radius, particle_value;
+  // Particles: all of them for the strip (which enlarges sub-pixel disks), and only those
+  // inside the magnified window for it (a twentieth of a riser's).
+  struct ParticleCloud {
+    vtkNew<vtkPolyData> data;
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkFloatArray> radius, value;
+  };
+  ParticleCloud all_particles, zoom_cloud;
   vtkNew<vtkPointGaussianMapper> zoom_particle_mapper, strip_particle_mapper;
   vtkNew<vtkActor> zoom_particles, strip_particles;
   // The gas field as cells of an image.
@@ -117,13 +138,17 @@ struct RiserView::Impl {
       r->InteractiveOff();
       window->AddRenderer(r);
     }
-    particle_radius->SetName("radius");
-    particle_value->SetName("value");
-    particles->SetPoints(particle_points);
-    particles->GetPointData()->AddArray(particle_radius);
-    particles->GetPointData()->SetScalars(particle_value);
+    for (ParticleCloud* c : {&all_particles, &zoom_cloud}) {
+      c->radius->SetName("radius");
+      c->value->SetName("value");
+      c->points->SetDataTypeToFloat();
+      c->data->SetPoints(c->points);
+      c->data->GetPointData()->AddArray(c->radius);
+      c->data->GetPointData()->SetScalars(c->value);
+    }
+    zoom_particle_mapper->SetInputData(zoom_cloud.data);
+    strip_particle_mapper->SetInputData(all_particles.data);
     for (vtkPointGaussianMapper* m : {zoom_particle_mapper.Get(), strip_particle_mapper.Get()}) {
-      m->SetInputData(particles);
       m->SetScaleArray("radius");
       m->SetSplatShaderCode(kDiskShader);
       m->SetTriangleScale(1.0f);
@@ -229,33 +254,47 @@ struct RiserView::Impl {
     marker->SetLines(loop);
   }
 
-  void update_particles(const Snapshot& s) {
+  // Fills `cloud` with the particles whose disks reach into [y0, y1].
+  static void fill(ParticleCloud& cloud, const Snapshot& s, const std::vector<double>& values, double y0, double y1) {
     const auto n = static_cast<vtkIdType>(s.particles());
-    particle_points->SetDataTypeToFloat();
-    particle_points->SetNumberOfPoints(n);
-    auto* xyz = static_cast<float*>(particle_points->GetVoidPointer(0));
-    particle_radius->SetNumberOfValues(n);
-    particle_value->SetNumberOfValues(n);
-    const std::vector<double> values = particle_values(s, options.color);
+    cloud.points->SetNumberOfPoints(n);
+    cloud.radius->SetNumberOfValues(n);
+    cloud.value->SetNumberOfValues(n);
+    auto* xyz = static_cast<float*>(cloud.points->GetVoidPointer(0));
+    float* rad = cloud.radius->GetPointer(0);
+    float* val = cloud.value->GetPointer(0);
+    vtkIdType kept = 0;
     for (vtkIdType i = 0; i < n; ++i) {
-      xyz[3 * i] = static_cast<float>(s.x[i]);
-      xyz[3 * i + 1] = static_cast<float>(s.y[i]);
-      xyz[3 * i + 2] = 0.0f;
-      particle_radius->SetValue(i, static_cast<float>(s.radius[i]));
-      particle_value->SetValue(i, static_cast<float>(values[i]));
+      if (s.y[i] + s.radius[i] < y0 || s.y[i] - s.radius[i] > y1) continue;
+      xyz[3 * kept] = static_cast<float>(s.x[i]);
+      xyz[3 * kept + 1] = static_cast<float>(s.y[i]);
+      xyz[3 * kept + 2] = 0.0f;
+      rad[kept] = static_cast<float>(s.radius[i]);
+      val[kept] = static_cast<float>(values[i]);
+      ++kept;
     }
-    particle_points->Modified();
-    particle_radius->Modified();
-    particle_value->Modified();
-    particles->Modified();
+    cloud.points->SetNumberOfPoints(kept);
+    cloud.radius->SetNumberOfValues(kept);
+    cloud.value->SetNumberOfValues(kept);
+    cloud.points->Modified();
+    cloud.radius->Modified();
+    cloud.value->Modified();
+    cloud.data->Modified();
+  }
+
+  void update_particles(const Snapshot& s, double y0, double y1) {
+    const std::vector<double> values = particle_values(s, options.color);
+    if (strip->GetDraw()) fill(all_particles, s, values, -1e300, 1e300);
+    fill(zoom_cloud, s, values, y0, y1);
     const Range r = particle_range(s, options.color);
-    auto lut = make_color_map(map_for(options.color), r.low, r.high);
-    for (vtkPointGaussianMapper* m : {zoom_particle_mapper.Get(), strip_particle_mapper.Get()}) {
-      m->SetLookupTable(lut);
-      m->SetScalarRange(r.low, r.high);
+    if (particle_map.get(map_for(options.color), r)) {
+      for (vtkPointGaussianMapper* m : {zoom_particle_mapper.Get(), strip_particle_mapper.Get()}) {
+        m->SetLookupTable(particle_map.lut);
+        m->SetScalarRange(r.low, r.high);
+      }
+      particle_bar->SetLookupTable(particle_map.lut);
+      particle_bar->SetTitle(label_of(options.color).c_str());
     }
-    particle_bar->SetLookupTable(lut);
-    particle_bar->SetTitle(label_of(options.color).c_str());
   }
 
   void update_field(const Snapshot& s) {
@@ -275,11 +314,12 @@ struct RiserView::Impl {
     field_value->Modified();
     field->Modified();
     const Range r = field_range(s, options.field);
-    auto lut = make_color_map(map_for(options.field), r.low, r.high);
-    field_mapper->SetLookupTable(lut);
-    field_mapper->SetScalarRange(r.low, r.high);
-    field_bar->SetLookupTable(lut);
-    field_bar->SetTitle(label_of(options.field).c_str());
+    if (field_map.get(map_for(options.field), r)) {
+      field_mapper->SetLookupTable(field_map.lut);
+      field_mapper->SetScalarRange(r.low, r.high);
+      field_bar->SetLookupTable(field_map.lut);
+      field_bar->SetTitle(label_of(options.field).c_str());
+    }
   }
 
   void update_arrows(const Snapshot& s, double y0, double y1) {
@@ -321,7 +361,8 @@ struct RiserView::Impl {
     if (s.has_gas)
       t += fmt::format("\ngas inlet {:.2f} m/s\nshear lift  {}\nMagnus lift {}\nfluid torque {}\n", p.gas_velocity_m_s,
                        on(p.shear_lift), on(p.magnus_lift), on(p.fluid_torque));
-    text->SetInput(t.c_str());
+    if (t != last_text) text->SetInput(t.c_str());
+    last_text = t;
   }
 
   void layout(const Snapshot& s) {
@@ -363,6 +404,8 @@ struct RiserView::Impl {
     double cy = options.zoom_center.value_or(densest_height(s, std::min(shown_h, hd)));
     cy = shown_h >= hd ? 0.5 * hd : std::clamp(cy, half, hd - half);
     zoom_center = cy;
+    zoom_y0 = cy - half;
+    zoom_y1 = cy + half;
     parallel_camera(zoom, 0.5 * wd, cy, half);
     update_marker(wd, cy - half, cy + half);
     marker_actor->SetVisibility(tall);
@@ -380,10 +423,10 @@ double RiserView::zoom_center() const { return impl_->zoom_center; }
 
 void RiserView::show(const Snapshot& snapshot) {
   impl_->update_domain(snapshot.width_m, snapshot.height_m);
-  impl_->update_particles(snapshot);
+  impl_->layout(snapshot);
+  impl_->update_particles(snapshot, impl_->zoom_y0, impl_->zoom_y1);
   impl_->update_field(snapshot);
   impl_->update_text(snapshot);
-  impl_->layout(snapshot);
 }
 
 double densest_height(const Snapshot& s, double band_m) {
