@@ -15,9 +15,12 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
+# The main job on the default preset: the paper's non-ideal riser, its first 3 s filmed
+# headless (about 3 minutes on 2 cores).
 demo: build
-	@$(BUILD_DIR)/bin/riser run presets/granular-gas.toml --out $(BUILD_DIR)/demo/granular-gas
-	@echo "demo: outputs are in $(BUILD_DIR)/demo/granular-gas (summary.json, timeseries.csv, particles.csv)"
+	@env -u DISPLAY $(BUILD_DIR)/bin/riser render presets/riser-non-ideal.toml --until 3 --every 0.02 \
+	  --frames $(BUILD_DIR)/demo/riser-non-ideal/frames --movie $(BUILD_DIR)/demo/riser-non-ideal/clusters.mp4
+	@echo "demo: the cluster movie is $(BUILD_DIR)/demo/riser-non-ideal/clusters.mp4 (frames in $(BUILD_DIR)/demo/riser-non-ideal/frames)"
 
 # The default suite: everything except the long physics validations (label `long`).
 test: build

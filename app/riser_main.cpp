@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <CLI/CLI.hpp>
@@ -19,6 +20,7 @@
 #include "app/progress.hpp"
 #include "app/run_setup.hpp"
 #ifdef RISER_WITH_RENDER
+#include "app/paraview_output.hpp"
 #include "app/plot_command.hpp"
 #include "app/render_command.hpp"
 #endif
@@ -80,6 +82,13 @@ int run(const RunOptions& o) {
   }
   std::unique_ptr<riser::Simulation>& sim_ptr = setup.sim;
   riser::Simulation& sim = *sim_ptr;
+#ifdef RISER_WITH_RENDER
+  std::optional<riser::app::ParaviewOutput> paraview;
+  if (scene.output.paraview_interval_s > 0.0) paraview.emplace(out, sim, static_cast<bool>(setup.rest));
+#else
+  if (scene.output.paraview_interval_s > 0.0)
+    throw riser::OutputError("output.paraview_interval: this riser was built without render/ (VTK)");
+#endif
   riser::RunRecorder& recorder = *recorder_ptr;
   const std::filesystem::path checkpoint = out / riser::app::kCheckpointName;
   const auto checkpoint_every = scene.output.checkpoint_interval_s > 0.0
@@ -105,6 +114,9 @@ int run(const RunOptions& o) {
       }
       sim.step();
       recorder.after_step(sim);
+#ifdef RISER_WITH_RENDER
+      if (paraview) paraview->after_step(sim);
+#endif
       if (checkpoint_every > 0 && sim.steps() % checkpoint_every == 0)
         write_checkpoint(checkpoint, source, sim, recorder);
       progress.update(sim.time(), sim.particles().size());

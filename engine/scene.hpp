@@ -44,6 +44,7 @@ struct OutputSpec {
   double particles_interval_s = 0.0;  // particles_NNNNN.csv snapshots; 0 = none
   double gas_interval_s = 0.0;        // gas_NNNNN.csv fields; 0 = the final field only
   double checkpoint_interval_s = 0.0; // checkpoint.rck; 0 = only at the end and on Ctrl-C
+  double paraview_interval_s = 0.0;   // particles_NNNNN.vtp, gas_NNNNN.vti and .pvd; 0 = none
   // Heights (m) between which timeseries.csv reports the pressure drop and the mean solids
   // fraction; empty: 10 % and 90 % of the domain height.
   std::optional<std::array<double, 2>> pressure_probes;

@@ -598,6 +598,7 @@ Scene build_scene(toml::table& root, const std::string& source_name,
     s.output.particles_interval_s = *r.real("particles_interval", 0.0, kNonNegative);
     s.output.gas_interval_s = *r.real("gas_interval", 0.0, kNonNegative);
     s.output.checkpoint_interval_s = *r.real("checkpoint_interval", 0.0, kNonNegative);
+    s.output.paraview_interval_s = *r.real("paraview_interval", 0.0, kNonNegative);
     if (auto probes = r.numbers<2>("pressure_probes")) {
       if ((*probes)[0] >= (*probes)[1] || (*probes)[0] < 0.0)
         problems.add(t->get("pressure_probes")->source(), "output.pressure_probes",
@@ -609,12 +610,13 @@ Scene build_scene(toml::table& root, const std::string& source_name,
       s.output.dir = *dir;
       if (s.output.dir.is_relative()) s.output.dir = base_dir / s.output.dir;
     }
-    for (const char* k : {"interval", "particles_interval", "gas_interval", "checkpoint_interval"}) {
+    for (const char* k : {"interval", "particles_interval", "gas_interval", "checkpoint_interval", "paraview_interval"}) {
       const std::string_view key(k);
-      const double v = key == "interval"             ? s.output.interval_s
-                       : key == "particles_interval" ? s.output.particles_interval_s
-                       : key == "gas_interval"       ? s.output.gas_interval_s
-                                                     : s.output.checkpoint_interval_s;
+      const double v = key == "interval"              ? s.output.interval_s
+                       : key == "particles_interval"  ? s.output.particles_interval_s
+                       : key == "gas_interval"        ? s.output.gas_interval_s
+                       : key == "checkpoint_interval" ? s.output.checkpoint_interval_s
+                                                      : s.output.paraview_interval_s;
       if (v > 0.0 && v < s.dt_s * (1.0 - 1e-9))
         problems.add(t->get(k)->source(), r.full(k),
                      fmt::format("{:g} s is shorter than time.dt = {:g} s", v, s.dt_s));

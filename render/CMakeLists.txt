@@ -6,6 +6,7 @@ add_library(riser_render STATIC
   csv_table.cpp
   image_io.cpp
   movie.cpp
+  paraview_export.cpp
   quantities.cpp
   riser_view.cpp
 )

@@ -8,13 +8,20 @@
 #include <filesystem>
 
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLImageDataReader.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include "render/charts.hpp"
 #include "render/frame_pipeline.hpp"
 #include "render/image_io.hpp"
 #include "render/movie.hpp"
 #include "render/osmesa_window.hpp"
+#include "render/paraview_export.hpp"
 #include "render/riser_view.hpp"
 #include "render_test_scenes.hpp"
 
@@ -141,6 +148,52 @@ TEST(Render, ProfileChartMatchesTheBaseline) {
   auto image = chart_image(window.window(), spec);
   EXPECT_GT(non_background_fraction(image), 0.02);
   expect_matches_baseline(image, "profile_chart", 500.0);
+}
+
+TEST(ParaView, ParticlesAndGasReadBackWithTheirArrays) {
+  const fs::path dir = output_dir() / "paraview";
+  fs::create_directories(dir);
+  const Snapshot s = test::synthetic_riser(300, 8, 40);
+  write_particles_vtp(dir / "p.vtp", s);
+  write_gas_vti(dir / "g.vti", s);
+
+  vtkNew<vtkXMLPolyDataReader> pr;
+  pr->SetFileName((dir / "p.vtp").c_str());
+  pr->Update();
+  vtkPolyData* p = pr->GetOutput();
+  ASSERT_EQ(p->GetNumberOfPoints(), 300);
+  vtkDataArray* velocity = p->GetPointData()->GetArray("velocity");
+  ASSERT_NE(velocity, nullptr);
+  EXPECT_EQ(velocity->GetNumberOfComponents(), 3);
+  EXPECT_EQ(velocity->GetComponent(17, 1), s.vy[17]);  // full precision
+  EXPECT_EQ(p->GetPointData()->GetArray("spin")->GetComponent(5, 0), s.omega[5]);
+  EXPECT_EQ(p->GetPointData()->GetArray("id")->GetComponent(299, 0), 299.0);
+  EXPECT_EQ(p->GetPoint(42)[0], s.x[42]);
+
+  vtkNew<vtkXMLImageDataReader> gr;
+  gr->SetFileName((dir / "g.vti").c_str());
+  gr->Update();
+  vtkImageData* g = gr->GetOutput();
+  EXPECT_EQ(g->GetNumberOfCells(), 8 * 40);
+  vtkDataArray* solids = g->GetCellData()->GetArray("solids_fraction");
+  ASSERT_NE(solids, nullptr);
+  EXPECT_EQ(solids->GetComponent(8 * 10 + 3, 0), s.gas.solids_fraction[8 * 10 + 3]);  // row 10, column 3
+  for (const char* a : {"gas_velocity", "pressure", "vorticity"}) EXPECT_NE(g->GetCellData()->GetArray(a), nullptr) << a;
+}
+
+TEST(ParaView, ASeriesContinuesAfterAResume) {
+  const fs::path pvd = output_dir() / "series.pvd";
+  fs::remove(pvd);
+  {
+    PvdSeries series(pvd);
+    for (int k = 0; k < 4; ++k) series.add(0.1 * k, series.next_file("particles", "vtp"));
+  }
+  // Resumed at t = 0.2: entries after it (written before an interruption) are dropped.
+  PvdSeries resumed(pvd, 0.2);
+  EXPECT_EQ(resumed.size(), 3u);
+  EXPECT_EQ(resumed.next_file("particles", "vtp"), "particles_00003.vtp");
+  PvdSeries fresh(pvd);
+  EXPECT_EQ(fresh.size(), 0u);
 }
 
 }  // namespace
