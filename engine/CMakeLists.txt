@@ -13,6 +13,7 @@ add_library(riser_engine STATIC
   event_driver.cpp
   event_heap.cpp
   gas_solver.cpp
+  live_runner.cpp
   particle_forces.cpp
   placement.cpp
   run_recorder.cpp
@@ -23,5 +24,5 @@ add_library(riser_engine STATIC
 )
 target_include_directories(riser_engine PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(riser_engine
-  PUBLIC fmt::fmt Eigen3::Eigen
+  PUBLIC fmt::fmt Eigen3::Eigen Threads::Threads
   PRIVATE riser_options tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ZLIB::ZLIB)

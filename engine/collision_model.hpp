@@ -10,6 +10,7 @@ struct CollisionParams {
   double e = 1.0;      // normal restitution, [0, 1]
   double mu = 0.0;     // friction coefficient, >= 0
   double beta0 = 0.0;  // tangential restitution for sticking, [-1, 1]
+  bool operator==(const CollisionParams&) const = default;
 };
 
 // The kinematic state of one sphere at the instant of contact.

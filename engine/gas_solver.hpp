@@ -93,6 +93,12 @@ class GasSolver {
 
   // Sum of eps rho over the cells, per unit slab depth (kg/m).
   double mass_per_depth() const;
+  // A new superficial velocity through every inflow side, from the next step on.
+  void set_inflow_velocity(double velocity_m_s) {
+    for (GasSide& side : grid_.sides)
+      if (side.kind == GasBoundaryKind::inflow) side.velocity_m_s = velocity_m_s;
+  }
+
   // Checkpoints: every field of the state; restore() checks the grid matches.
   void save(ByteWriter& w) const;
   void restore(ByteReader& r);

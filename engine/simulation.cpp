@@ -89,15 +89,7 @@ Simulation::Simulation(const Scene& scene, ParticleArrays initial)
     const double d = scene_.particles.diameter_m;
     const double m = sphere_mass(d, scene_.particles.density_kg_m3);
     feed_rate_ = scene_.feed.mass_flux_kg_m2_s * scene_.domain.width * d / m;
-    if (scene_.feed.velocity_m_s) {
-      feed_velocity_ = *scene_.feed.velocity_m_s;
-    } else {
-      // MODEL.md 7 decision: the uniform-flow estimate u_gas - u_t.
-      const GasState air{scene_.gas.properties.density(), scene_.gas.properties.viscosity_pa_s};
-      const double g = std::abs(scene_.gravity_m_s2.y);
-      feed_velocity_ = scene_.gas.inflow_velocity_m_s -
-                       (g > 0.0 ? terminal_velocity(d, scene_.particles.density_kg_m3, g, air) : 0.0);
-    }
+    update_feed_velocity();
     feed_band_ = scene_.feed.band_height_m > 0.0 ? scene_.feed.band_height_m
                  : gas_ ? gas_->dy()
                         : 5.0 * d;
@@ -172,7 +164,21 @@ void Simulation::save(ByteWriter& w) const {
   }
 }
 
+void Simulation::update_feed_velocity() {
+  if (scene_.feed.velocity_m_s) {
+    feed_velocity_ = *scene_.feed.velocity_m_s;
+    return;
+  }
+  // MODEL.md 7 decision: the uniform-flow estimate u_gas - u_t.
+  const double d = scene_.particles.diameter_m;
+  const GasState air{scene_.gas.properties.density(), scene_.gas.properties.viscosity_pa_s};
+  const double g = std::abs(scene_.gravity_m_s2.y);
+  feed_velocity_ = scene_.gas.inflow_velocity_m_s -
+                   (g > 0.0 ? terminal_velocity(d, scene_.particles.density_kg_m3, g, air) : 0.0);
+}
+
 void Simulation::build_stages() {
+  stages_.clear();
   // MODEL.md 3: (1) gas, (2) external forces, (3) free flight with collisions,
   // (4) feed and removal. Stages a scene does not need are left out.
   auto add = [&](StageKind kind, const char* name) {
@@ -337,6 +343,28 @@ void Simulation::feed_particles() {
   feed_due_ -= static_cast<double>(placed);
   fed_ += placed;
   if (placed > 0) driver_.invalidate();
+}
+
+Simulation::LiveParameters Simulation::live_parameters() const {
+  return {scene_.particle_collision, scene_.wall_collision, scene_.gas.inflow_velocity_m_s,
+          scene_.forces.shear_lift, scene_.forces.magnus_lift, scene_.forces.fluid_torque};
+}
+
+void Simulation::set_live_parameters(const LiveParameters& p) {
+  set_collision_params(p.particle, p.wall);
+  if (gas_ && p.gas_velocity_m_s != scene_.gas.inflow_velocity_m_s) {
+    scene_.gas.inflow_velocity_m_s = p.gas_velocity_m_s;
+    gas_->set_inflow_velocity(p.gas_velocity_m_s);
+    if (feed_rate_ > 0.0) update_feed_velocity();
+  }
+  ForceSpec& f = scene_.forces;
+  if (f.shear_lift != p.shear_lift || f.magnus_lift != p.magnus_lift || f.fluid_torque != p.fluid_torque) {
+    f.shear_lift = p.shear_lift;
+    f.magnus_lift = p.magnus_lift;
+    f.fluid_torque = p.fluid_torque;
+    driver_.set_spin(spins_can_change(scene_));
+    build_stages();
+  }
 }
 
 void Simulation::set_collision_params(const CollisionParams& particle, const CollisionParams& wall) {

@@ -54,6 +54,16 @@ class Simulation {
 
   // Live changes, applied from the next step on.
   void set_collision_params(const CollisionParams& particle, const CollisionParams& wall);
+  // What the desktop app changes while a run goes on (issue 6).
+  struct LiveParameters {
+    CollisionParams particle, wall;
+    double gas_velocity_m_s = 0.0;  // superficial, at the inflow sides
+    bool shear_lift = false, magnus_lift = false, fluid_torque = false;
+    bool operator==(const LiveParameters&) const = default;
+  };
+  LiveParameters live_parameters() const;
+  // Applies all of them from the next step on; the stage list follows the force switches.
+  void set_live_parameters(const LiveParameters& p);
 
  private:
   // The parts of a checkpoint needed before construction: the particles and the settings
@@ -86,6 +96,7 @@ class Simulation {
   void return_gas_sources();
   void remove_outflow();
   void feed_particles();
+  void update_feed_velocity();
   static EventDriverSettings driver_settings(const Scene& scene, const ParticleArrays& p);
 
   Scene scene_;

@@ -9,7 +9,10 @@ namespace riser {
 
 class StageProfile {
  public:
+  // The slot of the stage called `name`, added if new (a rebuilt stage list keeps its times).
   int add_stage(std::string name) {
+    for (std::size_t k = 0; k < names_.size(); ++k)
+      if (names_[k] == name) return static_cast<int>(k);
     names_.push_back(std::move(name));
     seconds_.push_back(0.0);
     return static_cast<int>(names_.size()) - 1;

@@ -1,0 +1,94 @@
+#pragma once
+// A simulation on its own thread, for the desktop app (issue 6). The GUI sends commands
+// through one queue, applied by the engine at step boundaries, and reads the newest
+// Snapshot, which the engine publishes by swapping a pointer: neither side ever waits for
+// the other longer than that swap. Plain C++ (std::thread), so it is tested without Qt,
+// including under ThreadSanitizer.
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "engine/scene.hpp"
+#include "engine/simulation.hpp"
+#include "engine/snapshot.hpp"
+
+namespace riser {
+
+struct RunnerStatus {
+  double time_s = 0.0;
+  std::uint64_t steps = 0;
+  std::size_t particles = 0;
+  bool running = false;
+  double rate = 0.0;          // simulated seconds per wall second, over the last second
+  double last_step_ms = 0.0;  // wall time of the latest step
+  Simulation::LiveParameters parameters;  // as applied by the engine
+  // The step boundary at which the latest commands were applied: step parameters_step + 1
+  // was the first to run with them.
+  std::uint64_t parameters_step = 0;
+  std::string error;          // why the run stopped, if a step failed
+  std::uint64_t snapshot_serial = 0;
+};
+
+class LiveRunner {
+ public:
+  // Builds the simulation (PlacementError if the scene cannot be placed), paused.
+  explicit LiveRunner(const Scene& scene);
+  ~LiveRunner();  // stops the engine at the next step boundary and joins it
+  LiveRunner(const LiveRunner&) = delete;
+  LiveRunner& operator=(const LiveRunner&) = delete;
+
+  void play();
+  void pause();
+  void step_once();  // one step, then paused
+  void reset();      // back to t = 0 with the scene it was started with and the current parameters
+  void load(const Scene& scene);  // a new scene from t = 0, paused
+  void set_parameters(const Simulation::LiveParameters& p);
+  // At most this many simulated seconds per wall second (slow motion); 0: as fast as it goes.
+  void set_speed_limit(double sim_s_per_wall_s);
+  // Stop (pause) when the simulated time reaches t_s; negative: never.
+  void set_stop_time(double t_s);
+
+  // The newest snapshot (never null after construction) and the engine's state.
+  std::shared_ptr<const Snapshot> latest() const;
+  RunnerStatus status() const;
+  const Scene& initial_scene() const { return scene_; }
+
+  // Blocks until every command posted so far is applied and the engine has finished
+  // `steps` steps in total, or a step has failed, or `timeout` passes; returns the status
+  // then. For tests and automation.
+  RunnerStatus wait_until(std::uint64_t steps, std::chrono::milliseconds timeout) const;
+
+ private:
+  using Command = std::function<void()>;
+  void post(Command c);
+  void run();
+  void publish(bool force);
+
+  Scene scene_;  // the scene of the last load (engine thread only after construction)
+  std::unique_ptr<Simulation> sim_;
+  // Engine-thread state.
+  bool running_ = false;
+  int pending_steps_ = 0;
+  double speed_limit_ = 0.0, stop_time_ = -1.0;
+  std::chrono::steady_clock::time_point pace_wall_start_;
+  double pace_sim_start_ = 0.0;
+  std::chrono::steady_clock::time_point last_publish_;
+  std::deque<std::pair<std::chrono::steady_clock::time_point, double>> rate_window_;
+
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+  std::deque<Command> queue_;
+  bool quit_ = false;
+  std::uint64_t posted_ = 0, done_ = 0;  // commands posted, and applied with the status updated
+  std::shared_ptr<const Snapshot> latest_;
+  RunnerStatus status_;
+  std::thread thread_;
+};
+
+}  // namespace riser

@@ -1,0 +1,117 @@
+// The engine thread of the desktop app: commands reach the engine at the next step
+// boundary, pause/step/resume/reset do what they say, and the snapshot handoff never
+// blocks (this file also runs under ThreadSanitizer: make test-tsan).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "engine/live_runner.hpp"
+#include "engine/scene_loader.hpp"
+
+namespace riser {
+namespace {
+
+using namespace std::chrono_literals;
+
+Scene mini_riser() {
+  return load_scene(std::filesystem::path(RISER_TEST_DATA_DIR) / "mini-riser.toml", {"feed.mass_flux=25"});
+}
+
+TEST(LiveRunner, StartsPausedWithASnapshot) {
+  LiveRunner runner(mini_riser());
+  std::this_thread::sleep_for(20ms);
+  const RunnerStatus s = runner.status();
+  EXPECT_EQ(s.steps, 0u);
+  EXPECT_FALSE(s.running);
+  ASSERT_NE(runner.latest(), nullptr);
+  EXPECT_EQ(runner.latest()->particles(), 300u);
+}
+
+TEST(LiveRunner, ParametersReachTheEngineByTheNextStep) {
+  LiveRunner runner(mini_riser());
+  Simulation::LiveParameters p = runner.status().parameters;
+  p.particle.e = 0.5;
+  p.wall.mu = 0.1;
+  p.gas_velocity_m_s = 7.5;
+  p.magnus_lift = true;
+  runner.set_parameters(p);
+  runner.step_once();
+  const RunnerStatus s = runner.wait_until(1, 5s);
+  ASSERT_EQ(s.steps, 1u);
+  // Read back from the engine's Simulation, applied before step 1 ran.
+  EXPECT_EQ(s.parameters, p);
+  EXPECT_EQ(s.parameters_step, 0u);
+  EXPECT_EQ(runner.latest()->parameters.gas_velocity_m_s, 7.5);
+  EXPECT_TRUE(runner.latest()->parameters.magnus_lift);
+}
+
+TEST(LiveRunner, PauseStepResumeAndReset) {
+  LiveRunner runner(mini_riser());
+  runner.step_once();
+  EXPECT_EQ(runner.wait_until(1, 5s).steps, 1u);
+  runner.step_once();
+  runner.step_once();
+  EXPECT_EQ(runner.wait_until(3, 5s).steps, 3u);
+  std::this_thread::sleep_for(30ms);
+  EXPECT_EQ(runner.status().steps, 3u);  // paused: no more steps
+  runner.play();
+  const RunnerStatus going = runner.wait_until(20, 10s);
+  EXPECT_GE(going.steps, 20u);
+  EXPECT_TRUE(going.running);
+  runner.pause();
+  std::this_thread::sleep_for(50ms);
+  const std::uint64_t stopped = runner.status().steps;
+  std::this_thread::sleep_for(50ms);
+  EXPECT_EQ(runner.status().steps, stopped);
+  EXPECT_FALSE(runner.status().running);
+  runner.reset();
+  runner.step_once();
+  EXPECT_EQ(runner.wait_until(1, 5s).steps, 1u);
+  std::this_thread::sleep_for(20ms);
+  EXPECT_EQ(runner.status().steps, 1u);  // from t = 0 again
+}
+
+TEST(LiveRunner, SpeedLimitSlowsTheRun) {
+  LiveRunner runner(mini_riser());
+  runner.set_speed_limit(0.01);  // 0.01 simulated s per wall s: 100 steps of 1e-4 s per s
+  runner.play();
+  std::this_thread::sleep_for(300ms);
+  runner.pause();
+  const RunnerStatus s = runner.status();
+  // About 30 steps in 0.3 s; never the hundreds an unlimited run makes.
+  EXPECT_LE(s.steps, 45u);
+  EXPECT_GE(s.steps, 5u);
+}
+
+TEST(LiveRunner, StopTimeAndSnapshotsWhileRunning) {
+  LiveRunner runner(mini_riser());
+  runner.set_stop_time(0.005);
+  runner.play();
+  std::uint64_t serial = 0;
+  int fresh = 0;
+  for (int k = 0; k < 200 && runner.status().steps < 50; ++k) {
+    const auto snap = runner.latest();  // the GUI's side of the handoff
+    ASSERT_NE(snap, nullptr);
+    if (runner.status().snapshot_serial != serial) ++fresh;
+    serial = runner.status().snapshot_serial;
+    std::this_thread::sleep_for(5ms);
+  }
+  const RunnerStatus s = runner.wait_until(50, 10s);
+  EXPECT_EQ(s.steps, 50u);
+  std::this_thread::sleep_for(30ms);
+  EXPECT_EQ(runner.status().steps, 50u);  // stopped at 0.005 s
+  EXPECT_NEAR(runner.latest()->time_s, 0.005, 1e-9);
+  EXPECT_GT(fresh, 0);
+}
+
+TEST(LiveRunner, ClosingDuringARunStopsCleanly) {
+  auto runner = std::make_unique<LiveRunner>(mini_riser());
+  runner->play();
+  std::this_thread::sleep_for(30ms);
+  runner.reset();  // the destructor stops the engine at the next step boundary
+  SUCCEED();
+}
+
+}  // namespace
+}  // namespace riser
