@@ -17,6 +17,7 @@ option(RISER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(RISER_BUILD_TESTS "Build the test suite" ON)
 option(RISER_BUILD_BENCH "Build the benchmarks" ON)
 option(RISER_BUILD_RENDER "Build render/ (VTK) and the headless renderer" ON)
+option(RISER_BUILD_GUI "Build riserlab, the Qt 6 desktop app (needs render/)" ON)
 
 # Warnings and sanitizers are target options (riser_options), not global flags.
 add_library(riser_options INTERFACE)
@@ -46,6 +47,12 @@ if(RISER_BUILD_RENDER)
     RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
     RenderingContext2D RenderingContextOpenGL2 ChartsCore ViewsContext2D InteractionStyle)
   set(RISER_VTK_LIBRARIES ${VTK_LIBRARIES})
+endif()
+if(RISER_BUILD_GUI)
+  if(NOT RISER_BUILD_RENDER)
+    message(FATAL_ERROR "RISER_BUILD_GUI needs RISER_BUILD_RENDER")
+  endif()
+  find_package(Qt6 REQUIRED COMPONENTS Widgets Charts)
 endif()
 
 add_subdirectory(engine)

@@ -11,6 +11,8 @@ constexpr auto kPublishEvery = std::chrono::milliseconds(16);
 }  // namespace
 
 LiveRunner::LiveRunner(const Scene& scene) : scene_(scene), sim_(std::make_unique<Simulation>(scene)) {
+  status_.parameters = sim_->live_parameters();
+  status_.particles = sim_->particles().size();
   publish(true);
   thread_ = std::thread([this] { run(); });
 }

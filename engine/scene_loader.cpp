@@ -753,6 +753,19 @@ Scene parse_scene(std::string_view text, const std::string& source_name,
   return build_scene(root, source_name, base_dir, overrides);
 }
 
+std::string scene_text_with_overrides(std::string_view text, const std::string& source_name,
+                                      const std::filesystem::path& base_dir,
+                                      const std::vector<std::string>& overrides) {
+  // Validate first: the result must load.
+  (void)parse_scene(text, source_name, base_dir, overrides);
+  toml::table root = toml::parse(text, std::string_view(source_name));
+  Problems problems(source_name);
+  for (const auto& o : overrides) apply_override(root, o, problems);
+  std::stringstream out;
+  out << toml::toml_formatter(root) << "\n";
+  return out.str();
+}
+
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw SceneError({fmt::format("{}: cannot open the scene file", file.string())});

@@ -29,4 +29,10 @@ Scene parse_scene(std::string_view text, const std::string& source_name,
                   const std::filesystem::path& base_dir,
                   const std::vector<std::string>& overrides = {});
 
+// The scene text with the overrides written into it (TOML again, comments dropped), for
+// saving a scene changed in the app as a new preset. Throws SceneError like parse_scene.
+std::string scene_text_with_overrides(std::string_view text, const std::string& source_name,
+                                      const std::filesystem::path& base_dir,
+                                      const std::vector<std::string>& overrides);
+
 }  // namespace riser

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <vtkActor.h>
@@ -103,7 +104,9 @@ struct RiserView::Impl {
   CachedMap particle_map, field_map;
   std::string last_text;
 
-  vtkNew<vtkRenderer> strip, zoom, panel;
+  // The backdrop clears the whole window first: the margins between the viewports
+  // would otherwise keep an older frame's pixels after a resize.
+  vtkNew<vtkRenderer> backdrop, strip, zoom, panel;
   // Particles: all of them for the strip (which enlarges sub-pixel disks), and only those
   // inside the magnified window for it (a twentieth of a riser's).
   struct ParticleCloud {
@@ -133,7 +136,7 @@ struct RiserView::Impl {
   vtkNew<vtkScalarBarActor> particle_bar, field_bar;
 
   explicit Impl(vtkRenderWindow* w) : window(w) {
-    for (vtkRenderer* r : {strip.Get(), zoom.Get(), panel.Get()}) {
+    for (vtkRenderer* r : {backdrop.Get(), strip.Get(), zoom.Get(), panel.Get()}) {
       r->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
       r->InteractiveOff();
       window->AddRenderer(r);
@@ -226,6 +229,9 @@ struct RiserView::Impl {
     field_bar->SetPosition2(0.9, 0.15);
     panel->AddActor2D(particle_bar);
     panel->AddActor2D(field_bar);
+    // Shown once show() has given them colour maps.
+    particle_bar->VisibilityOff();
+    field_bar->VisibilityOff();
   }
 
   void update_domain(double w, double h) {
@@ -293,6 +299,7 @@ struct RiserView::Impl {
         m->SetScalarRange(r.low, r.high);
       }
       particle_bar->SetLookupTable(particle_map.lut);
+      particle_bar->VisibilityOn();
       particle_bar->SetTitle(label_of(options.color).c_str());
     }
   }
@@ -355,9 +362,20 @@ struct RiserView::Impl {
   void update_text(const Snapshot& s) {
     const SnapshotParameters& p = s.parameters;
     auto on = [](bool b) { return b ? "on" : "off"; };
+    // The title wrapped at word boundaries to fit the panel.
+    std::string title, line;
+    std::istringstream words(s.title);
+    for (std::string w; words >> w;) {
+      if (!line.empty() && line.size() + 1 + w.size() > 26) {
+        title += line + "\n";
+        line.clear();
+      }
+      line += (line.empty() ? "" : " ") + w;
+    }
+    title += line;
     std::string t = fmt::format("{}\n\nt = {:.3f} s\n{} particles\n\nparticle-particle\n  e = {:.3g}  mu = {:.3g}\n"
                                 "particle-wall\n  e = {:.3g}  mu = {:.3g}\n",
-                                s.title, s.time_s, s.particles(), p.particle.e, p.particle.mu, p.wall.e, p.wall.mu);
+                                title, s.time_s, s.particles(), p.particle.e, p.particle.mu, p.wall.e, p.wall.mu);
     if (s.has_gas)
       t += fmt::format("\ngas inlet {:.2f} m/s\nshear lift  {}\nMagnus lift {}\nfluid torque {}\n", p.gas_velocity_m_s,
                        on(p.shear_lift), on(p.magnus_lift), on(p.fluid_torque));

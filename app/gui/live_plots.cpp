@@ -1,0 +1,144 @@
+#include "app/gui/live_plots.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QChart>
+#include <QChartView>
+#include <QLineSeries>
+#include <QValueAxis>
+#include <QVBoxLayout>
+
+namespace riser::gui {
+namespace {
+constexpr double kSeriesEvery = 0.01;  // s of simulated time between time-series points
+constexpr int kSeriesPoints = 3000;    // the latest 30 s
+
+QChartView* make_view(QChart* chart) {
+  auto* v = new QChartView(chart);
+  v->setRenderHint(QPainter::Antialiasing, false);
+  v->setMinimumHeight(170);
+  chart->legend()->setAlignment(Qt::AlignBottom);
+  chart->setMargins(QMargins(2, 2, 2, 2));
+  return v;
+}
+}  // namespace
+
+LivePlots::LivePlots(QWidget* parent) : QWidget(parent) {
+  profile_chart_ = new QChart;
+  profile_chart_->setTitle("solids fraction across the riser (running mean)");
+  profile_ = new QLineSeries;
+  profile_->setName("1 - eps");
+  profile_chart_->addSeries(profile_);
+  profile_x_ = new QValueAxis;
+  profile_x_->setTitleText("x (mm)");
+  profile_y_ = new QValueAxis;
+  profile_y_->setLabelFormat("%.3g");
+  profile_chart_->addAxis(profile_x_, Qt::AlignBottom);
+  profile_chart_->addAxis(profile_y_, Qt::AlignLeft);
+  profile_->attachAxis(profile_x_);
+  profile_->attachAxis(profile_y_);
+
+  series_chart_ = new QChart;
+  series_chart_->setTitle("hold-up and pressure drop");
+  holdup_ = new QLineSeries;
+  holdup_->setName("hold-up (kg/m)");
+  pressure_ = new QLineSeries;
+  pressure_->setName("pressure drop 10-90 % (Pa)");
+  series_chart_->addSeries(holdup_);
+  series_chart_->addSeries(pressure_);
+  time_axis_ = new QValueAxis;
+  time_axis_->setTitleText("t (s)");
+  holdup_axis_ = new QValueAxis;
+  pressure_axis_ = new QValueAxis;
+  holdup_axis_->setLabelFormat("%.3g");
+  pressure_axis_->setLabelFormat("%.3g");
+  series_chart_->addAxis(time_axis_, Qt::AlignBottom);
+  series_chart_->addAxis(holdup_axis_, Qt::AlignLeft);
+  series_chart_->addAxis(pressure_axis_, Qt::AlignRight);
+  holdup_->attachAxis(time_axis_);
+  holdup_->attachAxis(holdup_axis_);
+  pressure_->attachAxis(time_axis_);
+  pressure_->attachAxis(pressure_axis_);
+
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(make_view(profile_chart_));
+  layout->addWidget(make_view(series_chart_));
+  clear();
+}
+
+void LivePlots::clear() {
+  profile_sum_.clear();
+  profile_samples_ = 0;
+  last_time_ = last_series_time_ = -1.0;
+  holdup_max_ = 1e-12;
+  pressure_min_ = 0.0;
+  pressure_max_ = 1e-12;
+  profile_->clear();
+  holdup_->clear();
+  pressure_->clear();
+  time_axis_->setRange(0.0, 1.0);
+}
+
+void LivePlots::set_profile_height(double y_m) {
+  if (y_m == profile_height_) return;
+  profile_height_ = y_m;
+  profile_sum_.clear();
+  profile_samples_ = 0;
+  profile_->clear();
+  profile_chart_->setTitle(QString("solids fraction at y = %1 m (running mean)").arg(y_m, 0, 'g', 3));
+}
+
+void LivePlots::add(const Snapshot& s, double particle_mass_kg, double depth_m) {
+  if (s.time_s <= last_time_) return;
+  last_time_ = s.time_s;
+  if (s.has_gas) {
+    const SnapshotGas& g = s.gas;
+    const int j = std::clamp(static_cast<int>(profile_height_ / g.dy), 0, g.ny - 1);
+    if (static_cast<int>(profile_sum_.size()) != g.nx) profile_sum_.assign(g.nx, 0.0);
+    for (int i = 0; i < g.nx; ++i) profile_sum_[i] += g.solids_fraction[static_cast<std::size_t>(j) * g.nx + i];
+    profile_dx_ = g.dx;
+    ++profile_samples_;
+    redraw_profile();
+  }
+  if (s.time_s - last_series_time_ < kSeriesEvery) return;
+  last_series_time_ = s.time_s;
+  const double holdup = static_cast<double>(s.particles()) * particle_mass_kg / depth_m;
+  holdup_->append(s.time_s, holdup);
+  holdup_max_ = std::max(holdup_max_, holdup);
+  if (s.has_gas) {
+    const SnapshotGas& g = s.gas;
+    auto row_mean = [&](double y) {
+      const int j = std::clamp(static_cast<int>(y / g.dy), 0, g.ny - 1);
+      double sum = 0.0;
+      for (int i = 0; i < g.nx; ++i) sum += g.pressure[static_cast<std::size_t>(j) * g.nx + i];
+      return sum / g.nx;
+    };
+    const double dp = row_mean(0.1 * s.height_m) - row_mean(0.9 * s.height_m);
+    pressure_->append(s.time_s, dp);
+    pressure_min_ = std::min(pressure_min_, dp);
+    pressure_max_ = std::max(pressure_max_, dp);
+  }
+  if (holdup_->count() > kSeriesPoints) holdup_->removePoints(0, holdup_->count() - kSeriesPoints);
+  if (pressure_->count() > kSeriesPoints) pressure_->removePoints(0, pressure_->count() - kSeriesPoints);
+  const double t0 = holdup_->count() > 0 ? holdup_->at(0).x() : 0.0;
+  time_axis_->setRange(t0, std::max(s.time_s, t0 + 0.1));
+  holdup_axis_->setRange(0.0, 1.1 * holdup_max_);
+  pressure_axis_->setRange(std::min(0.0, pressure_min_), 1.1 * pressure_max_);
+}
+
+void LivePlots::redraw_profile() {
+  QList<QPointF> points;
+  double high = 1e-6;
+  for (std::size_t i = 0; i < profile_sum_.size(); ++i) {
+    const double v = profile_sum_[i] / profile_samples_;
+    points.append(QPointF(1e3 * (static_cast<double>(i) + 0.5) * profile_dx_, v));
+    high = std::max(high, v);
+  }
+  profile_->replace(points);
+  profile_x_->setRange(0.0, 1e3 * profile_dx_ * static_cast<double>(profile_sum_.size()));
+  profile_y_->setRange(0.0, 1.15 * high);
+}
+
+}  // namespace riser::gui

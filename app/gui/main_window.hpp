@@ -1,0 +1,107 @@
+#pragma once
+// riserlab's main window (issue 6): the riser view in the centre, the controls at the right,
+// live plots below, and a status bar. The engine runs on its own thread (LiveRunner); this
+// window sends it commands and draws its newest snapshot from a timer, never waiting for it.
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <QMainWindow>
+
+#include "app/gui/preset_library.hpp"
+#include "engine/live_runner.hpp"
+#include "engine/scene.hpp"
+#include "render/riser_view.hpp"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QListWidget;
+class QPushButton;
+class QSlider;
+class QTimer;
+
+namespace riser::gui {
+
+class LivePlots;
+class VtkViewWidget;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Opens a scene (resets the run). `text`/`source`/`overrides` are kept for saving.
+  bool open_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+  bool open_preset(const std::string& name, const std::vector<std::string>& overrides = {});
+
+  // For automation and tests.
+  LiveRunner* runner() const { return runner_.get(); }
+  void play();
+  void pause();
+  // Renders the newest snapshot now and saves the window's picture.
+  bool save_picture(const QString& file);
+  void set_live(const Simulation::LiveParameters& p);
+  // The longest time the GUI's event loop went without running, over the last second (ms).
+  double worst_stall_ms() const { return worst_stall_ms_; }
+  // Called when the run reaches its stop time (automation).
+  std::function<void()> on_stopped;
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+
+ private:
+  void build_ui();
+  QWidget* build_controls();
+  void refresh_from_engine();  // the timer: draw the newest snapshot, update the status
+  void controls_from_parameters(const Simulation::LiveParameters& p);
+  Simulation::LiveParameters parameters_from_controls() const;
+  void view_options_changed();
+  void update_locked_info();
+  void save_scene_as();
+  void toggle_recording();
+  void show_error(const QString& what);
+
+  std::unique_ptr<LiveRunner> runner_;
+  Scene scene_;
+  std::string scene_text_, scene_source_;
+  std::vector<std::string> scene_overrides_;
+  std::filesystem::path scene_dir_;
+
+  VtkViewWidget* view_widget_ = nullptr;
+  std::unique_ptr<render::RiserView> view_;
+  LivePlots* plots_ = nullptr;
+  QTimer* timer_ = nullptr;
+  std::uint64_t drawn_serial_ = 0;
+  bool stopped_reported_ = false;
+
+  // Controls.
+  QListWidget* preset_list_ = nullptr;
+  QLabel* preset_description_ = nullptr;
+  std::vector<PresetEntry> presets_;
+  QPushButton *play_button_ = nullptr, *step_button_ = nullptr, *reset_button_ = nullptr;
+  QComboBox* speed_ = nullptr;
+  QDoubleSpinBox *pp_e_ = nullptr, *pp_mu_ = nullptr, *pw_e_ = nullptr, *pw_mu_ = nullptr, *gas_u_ = nullptr;
+  QCheckBox *shear_ = nullptr, *magnus_ = nullptr, *torque_ = nullptr;
+  QLabel* locked_ = nullptr;
+  QComboBox *field_ = nullptr, *color_ = nullptr;
+  QCheckBox *arrows_ = nullptr, *follow_ = nullptr;
+  QSlider* zoom_height_ = nullptr;
+  double zoom_window_m_ = 0.0;  // 0: fit the width
+  bool updating_controls_ = false;
+  // Status bar.
+  QLabel* status_ = nullptr;
+  // Recording.
+  std::optional<std::filesystem::path> recording_dir_;
+  int recorded_frames_ = 0;
+  QString movie_file_;
+  // Responsiveness.
+  std::chrono::steady_clock::time_point last_tick_;
+  double worst_stall_ms_ = 0.0;
+};
+
+}  // namespace riser::gui
