@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build demo test test-long bench clean
+.PHONY: deps configure build demo test test-tsan test-long bench clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -22,9 +22,20 @@ demo: build
 	  --frames $(BUILD_DIR)/demo/riser-non-ideal/frames --movie $(BUILD_DIR)/demo/riser-non-ideal/clusters.mp4
 	@echo "demo: the cluster movie is $(BUILD_DIR)/demo/riser-non-ideal/clusters.mp4 (frames in $(BUILD_DIR)/demo/riser-non-ideal/frames)"
 
-# The default suite: everything except the long physics validations (label `long`).
+# The default suite: everything except the long physics validations (label `long`), then
+# the engine/GUI handoff under ThreadSanitizer.
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -LE long
+	@$(MAKE) --no-print-directory test-tsan
+
+# The engine thread and its snapshot handoff built with -fsanitize=thread (engine only).
+TSAN_DIR ?= $(BUILD_DIR)-tsan
+test-tsan: deps
+	@cmake -S . -B $(TSAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRISER_SANITIZE_THREAD=ON \
+	  -DRISER_BUILD_RENDER=OFF -DRISER_BUILD_GUI=OFF -DRISER_BUILD_BENCH=OFF > $(TSAN_DIR).configure.log 2>&1 \
+	  || (cat $(TSAN_DIR).configure.log; exit 1)
+	@cmake --build $(TSAN_DIR) -j $(JOBS) --target live_runner_tests
+	@cd $(TSAN_DIR) && ctest --output-on-failure -j $(JOBS) -L tsan
 
 # The long physics validations only.
 test-long: build
@@ -34,4 +45,4 @@ bench: build
 	@$(BUILD_DIR)/bin/riser_bench --benchmark_counters_tabular=true
 
 clean:
-	@rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log
+	@rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log $(BUILD_DIR)-tsan $(BUILD_DIR)-tsan.configure.log

@@ -366,7 +366,7 @@ struct RiserView::Impl {
     std::string title, line;
     std::istringstream words(s.title);
     for (std::string w; words >> w;) {
-      if (!line.empty() && line.size() + 1 + w.size() > 26) {
+      if (!line.empty() && line.size() + 1 + w.size() > 22) {
         title += line + "\n";
         line.clear();
       }

@@ -15,7 +15,6 @@ add_executable(engine_tests
   test_feed.cpp
   test_gas_coupling.cpp
   test_gas_solver.cpp
-  test_live_runner.cpp
   test_haff.cpp
   test_particle_forces.cpp
   test_scene_loader.cpp
@@ -38,6 +37,17 @@ if(RISER_BUILD_RENDER)
 endif()
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
+# The engine/GUI handoff alone, for the ThreadSanitizer build (make test-tsan).
+add_executable(live_runner_tests test_live_runner.cpp)
+target_link_libraries(live_runner_tests PRIVATE riser_engine riser_options GTest::gtest_main)
+target_compile_definitions(live_runner_tests PRIVATE RISER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+if(RISER_SANITIZE_THREAD)
+  gtest_discover_tests(live_runner_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tsan
+                       ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1")
+else()
+  gtest_discover_tests(live_runner_tests DISCOVERY_TIMEOUT 60)
+endif()
+
 # The long physics validations: `make test-long` (ctest -L long); `make test` leaves them out.
 add_executable(long_validations long_validations.cpp)
 target_link_libraries(long_validations PRIVATE riser_engine riser_options GTest::gtest_main)
@@ -50,4 +60,26 @@ if(RISER_BUILD_RENDER)
   target_compile_definitions(render_tests PRIVATE RISER_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
   vtk_module_autoinit(TARGETS render_tests MODULES ${RISER_VTK_LIBRARIES})
   gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS render)
+endif()
+
+# riserlab's window under Xvfb (xvfb-run starts a server per test run; GLX through Mesa).
+if(RISER_BUILD_GUI)
+  add_executable(gui_tests test_gui.cpp
+    ${PROJECT_SOURCE_DIR}/app/gui/main_window.cpp ${PROJECT_SOURCE_DIR}/app/gui/vtk_view_widget.cpp
+    ${PROJECT_SOURCE_DIR}/app/gui/live_plots.cpp ${PROJECT_SOURCE_DIR}/app/gui/preset_library.cpp
+    ${PROJECT_SOURCE_DIR}/app/gui/main_window.hpp ${PROJECT_SOURCE_DIR}/app/gui/vtk_view_widget.hpp
+    ${PROJECT_SOURCE_DIR}/app/gui/live_plots.hpp)
+  set_target_properties(gui_tests PROPERTIES AUTOMOC ON)
+  target_link_libraries(gui_tests PRIVATE riser_render riser_engine riser_options fmt::fmt GTest::gtest
+                                          Qt6::Widgets Qt6::Charts Qt6::Test)
+  target_compile_definitions(gui_tests PRIVATE RISER_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets"
+                                               RISER_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+  vtk_module_autoinit(TARGETS gui_tests MODULES ${RISER_VTK_LIBRARIES})
+  add_test(NAME gui_tests COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:gui_tests>)
+  set_tests_properties(gui_tests PROPERTIES LABELS gui TIMEOUT 300)
+  # The automation flags, as docs/user-guide.md uses them.
+  add_test(NAME riserlab_automation
+           COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:riserlab> --preset riser-section
+                   --run-for 0.05 --screenshot ${CMAKE_BINARY_DIR}/riserlab_automation.png --quit)
+  set_tests_properties(riserlab_automation PROPERTIES LABELS gui TIMEOUT 120)
 endif()

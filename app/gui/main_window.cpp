@@ -418,6 +418,8 @@ bool MainWindow::save_picture(const QString& file) {
   return true;
 }
 
+QImage MainWindow::view_image() const { return view_widget_->image(); }
+
 void MainWindow::save_scene_as() {
   const QString f = QFileDialog::getSaveFileName(this, "Save scene as a preset", "my-preset.toml", "Scenes (*.toml)");
   if (f.isEmpty() || !runner_) return;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <QImage>
 #include <QMainWindow>
 
 #include "app/gui/preset_library.hpp"
@@ -45,6 +46,8 @@ class MainWindow : public QMainWindow {
   void pause();
   // Renders the newest snapshot now and saves the window's picture.
   bool save_picture(const QString& file);
+  // The VTK view's latest picture alone (deterministic for a given run: the image baseline).
+  QImage view_image() const;
   void set_live(const Simulation::LiveParameters& p);
   // The longest time the GUI's event loop went without running, over the last second (ms).
   double worst_stall_ms() const { return worst_stall_ms_; }

@@ -1,0 +1,143 @@
+// riserlab under Xvfb (ctest runs this through xvfb-run): the window opens and its picture
+// matches a baseline, the controls reach the engine by the next step, the run buttons do
+// what they say, and closing during a run stops cleanly.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include <QAbstractButton>
+#include <QApplication>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QPushButton>
+#include <QTest>
+#include <vtkImageData.h>
+
+#include "app/gui/main_window.hpp"
+#include "render/image_io.hpp"
+
+namespace riser::gui {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+// Lets the event loop run until `done` or the timeout.
+template <class F>
+bool process_until(F done, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    QApplication::processEvents(QEventLoop::AllEvents, 20);
+    std::this_thread::sleep_for(2ms);
+  }
+  return true;
+}
+
+QPushButton* button(MainWindow& w, const QString& text) {
+  for (QPushButton* b : w.findChildren<QPushButton*>())
+    if (b->text() == text) return b;
+  return nullptr;
+}
+
+TEST(Gui, WindowPictureMatchesTheBaseline) {
+  MainWindow w;
+  w.resize(1200, 800);
+  w.show();
+  ASSERT_TRUE(w.open_preset("riser-section"));
+  w.runner()->set_stop_time(0.05);
+  w.play();
+  ASSERT_TRUE(process_until([&] { return !w.runner()->status().running && w.runner()->status().steps == 200; }, 60s));
+  process_until([] { return false; }, 200ms);  // the last frame drawn
+  // The whole window is saved and must not be blank; the VTK view is compared with its
+  // baseline (the status bar's rate and the plots' timing differ from run to run).
+  const fs::path window_png = fs::temp_directory_path() / "riserlab_window.png";
+  ASSERT_TRUE(w.save_picture(QString::fromStdString(window_png.string())));
+  EXPECT_GT(render::non_background_fraction(render::read_png(window_png)), 0.3);
+  const fs::path out = fs::temp_directory_path() / "riserlab_view.png";
+  ASSERT_TRUE(w.view_image().save(QString::fromStdString(out.string())));
+  auto image = render::read_png(out);
+  const fs::path baseline = fs::path(RISER_RESOURCES_DIR) / "baselines" / "riserlab_view.png";
+  if (!fs::exists(baseline)) {
+    fs::copy_file(out, baseline);
+    FAIL() << "no baseline " << baseline << ": saved this window's picture there; look at it and commit it";
+  }
+  EXPECT_LE(render::image_difference(image, render::read_png(baseline)), 500.0) << "this run's picture: " << out;
+}
+
+TEST(Gui, ControlsReachTheEngineByTheNextStep) {
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(w.open_preset("riser-section"));
+  auto spins = w.findChildren<QDoubleSpinBox*>();
+  ASSERT_GE(spins.size(), 5);
+  // The order of the panel: pp e, pp mu, wall e, wall mu, gas velocity.
+  spins[0]->setValue(0.8);
+  spins[3]->setValue(0.5);
+  spins[4]->setValue(6.5);
+  for (QCheckBox* c : w.findChildren<QCheckBox*>())
+    if (c->text() == "Magnus lift") c->setChecked(true);
+  const std::uint64_t before = w.runner()->status().steps;
+  QTest::mouseClick(button(w, "Step"), Qt::LeftButton);
+  const RunnerStatus s = w.runner()->wait_until(before + 1, 5s);
+  ASSERT_EQ(s.steps, before + 1);
+  EXPECT_DOUBLE_EQ(s.parameters.particle.e, 0.8);
+  EXPECT_DOUBLE_EQ(s.parameters.wall.mu, 0.5);
+  EXPECT_DOUBLE_EQ(s.parameters.gas_velocity_m_s, 6.5);
+  EXPECT_TRUE(s.parameters.magnus_lift);
+  EXPECT_LE(s.parameters_step, before);  // applied before that step ran
+}
+
+TEST(Gui, PauseStepResumeReset) {
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(w.open_preset("riser-section"));
+  QTest::mouseClick(button(w, "Step"), Qt::LeftButton);
+  QTest::mouseClick(button(w, "Step"), Qt::LeftButton);
+  EXPECT_EQ(w.runner()->wait_until(2, 5s).steps, 2u);
+  QTest::mouseClick(button(w, "Play"), Qt::LeftButton);
+  EXPECT_TRUE(process_until([&] { return w.runner()->status().steps > 20; }, 20s));
+  QTest::mouseClick(button(w, "Pause"), Qt::LeftButton);
+  ASSERT_TRUE(process_until([&] { return !w.runner()->status().running; }, 5s));
+  const std::uint64_t paused_at = w.runner()->status().steps;
+  process_until([] { return false; }, 100ms);
+  EXPECT_EQ(w.runner()->status().steps, paused_at);
+  QTest::mouseClick(button(w, "Reset"), Qt::LeftButton);
+  EXPECT_EQ(w.runner()->wait_until(0, 5s).steps, 0u);
+  EXPECT_DOUBLE_EQ(w.runner()->status().time_s, 0.0);
+}
+
+TEST(Gui, ClosingDuringARunStopsCleanly) {
+  auto w = std::make_unique<MainWindow>();
+  w->show();
+  ASSERT_TRUE(w->open_preset("riser-section"));
+  w->play();
+  process_until([&] { return w->runner()->status().steps > 10; }, 10s);
+  const auto start = std::chrono::steady_clock::now();
+  w->close();
+  w.reset();
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 2s);
+}
+
+TEST(Gui, TheEventLoopKeepsUpWhileTheEngineRunsFlatOut) {
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(w.open_preset("riser-section"));
+  w.play();
+  process_until([] { return false; }, 3s);
+  // The worst gap between two view refreshes beyond the 33 ms period, decayed over time.
+  // Not a timing assertion on the machine's speed: a stall means the GUI waited for the engine.
+  EXPECT_LT(w.worst_stall_ms(), 250.0);
+  RecordProperty("worst_stall_ms", std::to_string(w.worst_stall_ms()));
+}
+
+}  // namespace
+}  // namespace riser::gui
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
