@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <stdexcept>
 
 #include <CLI/CLI.hpp>
@@ -15,6 +16,9 @@
 #include "render/csv_table.hpp"
 #include "render/image_io.hpp"
 #include "render/osmesa_window.hpp"
+#include "render/riser_view.hpp"
+#include "engine/scene_loader.hpp"
+#include "engine/snapshot.hpp"
 
 namespace riser::app {
 namespace {
@@ -87,13 +91,94 @@ render::ChartSpec timeseries_chart(const PlotOptions& o) {
   return spec;
 }
 
+// A Snapshot rebuilt from a run's files: particles_NNNNN.csv, gas_NNNNN.csv (if written
+// with it) and the scene named in summary.json for sizes and parameters.
+Snapshot snapshot_from_files(const PlotOptions& o) {
+  const fs::path run(o.runs.front());
+  std::ifstream in(run / "summary.json");
+  if (!in) throw std::runtime_error((run / "summary.json").string() + ": missing; is this a run directory?");
+  const auto summary = nlohmann::json::parse(in, nullptr, false);
+  if (summary.is_discarded() || !summary.contains("scene"))
+    throw std::runtime_error((run / "summary.json").string() + ": no scene recorded");
+  const Scene scene = load_scene(summary["scene"].get<std::string>());
+  int index = o.index;
+  if (index < 0)
+    while (fs::exists(run / fmt::format("particles_{:05d}.csv", index + 1))) ++index;
+  if (index < 0) throw std::runtime_error(run.string() + ": no particles_NNNNN.csv snapshots (output.particles_interval)");
+  const render::CsvTable p = render::read_csv(run / fmt::format("particles_{:05d}.csv", index));
+  Snapshot s;
+  s.title = scene.title;
+  s.width_m = scene.domain.width;
+  s.height_m = scene.domain.height;
+  s.parameters = {scene.particle_collision, scene.wall_collision, scene.gas.inflow_velocity_m_s,
+                  scene.forces.shear_lift, scene.forces.magnus_lift, scene.forces.fluid_torque};
+  s.x = p.column("x");
+  s.y = p.column("y");
+  s.vx = p.column("vx");
+  s.vy = p.column("vy");
+  s.omega = p.column("omega");
+  for (double id : p.column("id")) s.id.push_back(static_cast<std::uint64_t>(id));
+  s.radius.assign(s.x.size(), 0.5 * scene.particles.diameter_m);
+  // The time from the file's "# t = ... s" line; older runs: from the run's length.
+  s.time_s = -1.0;
+  for (const std::string& c : p.comments)
+    if (std::sscanf(c.c_str(), " t = %lf", &s.time_s) == 1) break;
+  if (s.time_s < 0.0) {
+    int last = index;
+    while (fs::exists(run / fmt::format("particles_{:05d}.csv", last + 1))) ++last;
+    s.time_s = last > 0 ? summary.value("sim_time_s", 0.0) * index / last : 0.0;
+  }
+  const fs::path gas_file = run / fmt::format("gas_{:05d}.csv", index);
+  if (scene.gas.enabled && fs::exists(gas_file)) {
+    const render::CsvTable g = render::read_csv(gas_file);
+    // The gas field of the same instant only (gas and particle intervals may differ).
+    double t_gas = s.time_s;
+    for (const std::string& c : g.comments) std::sscanf(c.c_str(), " t = %lf", &t_gas);
+    if (std::abs(t_gas - s.time_s) > 1e-9 * std::max(1.0, s.time_s)) return s;
+    s.has_gas = true;
+    s.gas.nx = scene.gas.cells_x;
+    s.gas.ny = scene.gas.cells_y;
+    s.gas.dx = scene.domain.width / s.gas.nx;
+    s.gas.dy = scene.domain.height / s.gas.ny;
+    for (double e : g.column("eps")) s.gas.solids_fraction.push_back(1.0 - e);
+    s.gas.u = g.column("u");
+    s.gas.v = g.column("v");
+    for (double pr : g.column("p")) s.gas.pressure.push_back(pr - scene.gas.properties.pressure_pa);
+    s.gas.vorticity.assign(s.gas.u.size(), 0.0);
+  }
+  return s;
+}
+
+int draw_snapshot(const PlotOptions& o, int w, int h) {
+  const Snapshot s = snapshot_from_files(o);
+  render::ViewOptions v;
+  const auto field = render::field_from_name(o.field);
+  const auto color = render::particle_color_from_name(o.color);
+  if (!field || !color) {
+    fmt::print(stderr, "riser: error: --field is one of {}; --color one of {}\n", render::field_names(),
+               render::particle_color_names());
+    return 2;
+  }
+  v.field = *field;
+  v.color = *color;
+  if (o.zoom_at >= 0.0) v.zoom_center = o.zoom_at;
+  render::OsmesaWindow window(w, h);
+  render::RiserView view(window.window());
+  view.set_options(v);
+  view.show(s);
+  window.window()->Render();
+  render::write_png(o.out, render::capture(window.window()));
+  fmt::print(stderr, "riser: wrote {} (t = {:g} s, {} particles)\n", o.out, s.time_s, s.particles());
+  return 0;
+}
+
 }  // namespace
 
 CLI::App* add_plot_command(CLI::App& app, PlotOptions& o) {
   CLI::App* cmd = app.add_subcommand("plot", "Plot run outputs to PNG headless (lateral profile, time series, axial)");
-  cmd->add_option("kind", o.kind, "profile | timeseries | axial")
+  cmd->add_option("kind", o.kind, "profile | timeseries | axial | snapshot")
       ->required()
-      ->check(CLI::IsMember({"profile", "timeseries", "axial"}));
+      ->check(CLI::IsMember({"profile", "timeseries", "axial", "snapshot"}));
   cmd->add_option("runs", o.runs, "Output directories of runs (several go on one chart)")
       ->required()
       ->check(CLI::ExistingDirectory);
@@ -103,6 +188,10 @@ CLI::App* add_plot_command(CLI::App& app, PlotOptions& o) {
   cmd->add_option("--size", o.size, "Image size WIDTHxHEIGHT (default 1000x650)");
   cmd->add_option("--height", o.height_m, "profile: the height of the profile in m (default 0.2)");
   cmd->add_option("--left", o.left, "timeseries: column on the left axis (default solids_holdup_kg_m)");
+  cmd->add_option("--index", o.index, "snapshot: which particles_NNNNN.csv (default: the last)");
+  cmd->add_option("--field", o.field, "snapshot: the gas field under the particles");
+  cmd->add_option("--color", o.color, "snapshot: what colours the particles");
+  cmd->add_option("--zoom-at", o.zoom_at, "snapshot: height (m) of the magnified window (default: the densest)");
   cmd->add_option("--right", o.right, "timeseries: column on the right axis, or none (default pressure_drop_pa)");
   return cmd;
 }
@@ -117,7 +206,11 @@ int run_plot(const PlotOptions& o) {
   }
   render::ChartSpec spec;
   try {
+    if (o.kind == "snapshot") return draw_snapshot(o, w, h);
     spec = o.kind == "profile" ? profile_chart(o) : o.kind == "axial" ? axial_chart(o) : timeseries_chart(o);
+  } catch (const SceneError& e) {
+    for (const auto& p : e.problems()) fmt::print(stderr, "riser: error: {}\n", p);
+    return 2;
   } catch (const std::runtime_error& e) {
     fmt::print(stderr, "riser: error: {}\n", e.what());
     return 2;

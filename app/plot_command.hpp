@@ -3,6 +3,7 @@
 //   riser plot profile RUN... [--height 0.2] --out FILE.png      lateral solids profiles
 //   riser plot timeseries RUN... [--left COL] [--right COL] --out FILE.png
 //   riser plot axial RUN... --out FILE.png                        axial solids profiles
+//   riser plot snapshot RUN [--index N] --out FILE.png           a particle snapshot (Fig. 1)
 #include <string>
 #include <vector>
 
@@ -13,7 +14,8 @@ class App;
 namespace riser::app {
 
 struct PlotOptions {
-  std::string kind;  // profile, timeseries, axial
+  std::string kind;  // profile, timeseries, axial, snapshot
+  int index = -1;     // snapshot: particles_NNNNN.csv to draw; -1: the last
   std::vector<std::string> runs;
   std::vector<std::string> labels;
   std::string out;
@@ -21,6 +23,8 @@ struct PlotOptions {
   std::string size = "1000x650";
   double height_m = 0.2;
   std::string left = "solids_holdup_kg_m", right = "pressure_drop_pa";
+  std::string field = "solids_fraction", color = "vertical_velocity";
+  double zoom_at = -1.0;  // snapshot: height of the magnified window; < 0: the densest region
 };
 
 CLI::App* add_plot_command(CLI::App& app, PlotOptions& o);

@@ -245,7 +245,8 @@ void RunRecorder::write_profiles(const Simulation& sim) const {
 }
 
 void RunRecorder::write_gas_fields(const Simulation& sim) {
-  write_file_atomically(dir_ / fmt::format("gas_{:05d}.csv", gas_snapshots_++), gas_fields_csv(*sim.gas()));
+  write_file_atomically(dir_ / fmt::format("gas_{:05d}.csv", gas_snapshots_++),
+                        fmt::format("# t = {} s\n", sim.time()) + gas_fields_csv(*sim.gas()));
 }
 
 void RunRecorder::after_step(const Simulation& sim) {
@@ -303,7 +304,7 @@ void RunRecorder::write_timeseries() const {
 
 void RunRecorder::write_snapshot(const Simulation& sim) {
   write_file_atomically(dir_ / fmt::format("particles_{:05d}.csv", snapshots_++),
-                        particles_csv(sim.particles()));
+                        fmt::format("# t = {} s\n", sim.time()) + particles_csv(sim.particles()));
 }
 
 void RunRecorder::finish(const Simulation& sim, double wall_time_s) {

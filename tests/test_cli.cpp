@@ -338,13 +338,19 @@ TEST(CliRender, PlotsOfRunOutputs) {
   const auto run = temp_dir("plot_run");
   ASSERT_EQ(riser("run " + std::string(RISER_TEST_DATA_DIR) + "/mini-riser.toml -q --out " + run.string() +
                   " --set statistics.profile_heights=[0.02] --set statistics.average_from=0.004"
-                  " --set statistics.interval=1e-4").status, 0);
+                  " --set statistics.interval=1e-4 --set output.particles_interval=0.01"
+                  " --set output.gas_interval=0.01").status, 0);
   for (const std::string kind : {"profile", "timeseries", "axial"}) {
     const fs::path png = run / (kind + ".png");
     const auto r = riser("plot " + kind + " " + run.string() + " " + run.string() + " --height 0.02 -o " + png.string());
     EXPECT_EQ(r.status, 0) << kind << r.output;
     EXPECT_GT(fs::file_size(png), 2000u) << kind;
   }
+  // A particle snapshot as a picture (the paper's Fig. 1), with its time read from the file.
+  const auto snap = riser("plot snapshot " + run.string() + " --index 1 --size 640x360 -o " + (run / "s.png").string());
+  EXPECT_EQ(snap.status, 0) << snap.output;
+  EXPECT_NE(snap.output.find("t = 0.01 s"), std::string::npos) << snap.output;
+  EXPECT_GT(fs::file_size(run / "s.png"), 2000u);
   const auto bad = riser("plot timeseries " + run.string() + " --left no_such_column -o " + (run / "x.png").string());
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.output.find("no_such_column"), std::string::npos) << bad.output;
