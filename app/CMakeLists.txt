@@ -13,7 +13,7 @@ endif()
 # GLX), and not with VTK's Qt 5 GUISupportQt (app/gui/vtk_view_widget.hpp).
 if(RISER_BUILD_GUI)
   add_executable(riserlab
-    gui/riserlab_main.cpp gui/main_window.cpp gui/vtk_view_widget.cpp gui/live_plots.cpp gui/preset_library.cpp)
+    gui/riserlab_main.cpp gui/main_window.cpp gui/vtk_view_widget.cpp gui/view_thread.cpp gui/live_plots.cpp gui/preset_library.cpp)
   set_target_properties(riserlab PROPERTIES AUTOMOC ON)
   target_link_libraries(riserlab PRIVATE riser_render riser_engine riser_options CLI11::CLI11 fmt::fmt
                                          Qt6::Widgets Qt6::Charts)

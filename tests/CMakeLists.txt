@@ -66,6 +66,7 @@ endif()
 if(RISER_BUILD_GUI)
   add_executable(gui_tests test_gui.cpp
     ${PROJECT_SOURCE_DIR}/app/gui/main_window.cpp ${PROJECT_SOURCE_DIR}/app/gui/vtk_view_widget.cpp
+    ${PROJECT_SOURCE_DIR}/app/gui/view_thread.cpp
     ${PROJECT_SOURCE_DIR}/app/gui/live_plots.cpp ${PROJECT_SOURCE_DIR}/app/gui/preset_library.cpp
     ${PROJECT_SOURCE_DIR}/app/gui/main_window.hpp ${PROJECT_SOURCE_DIR}/app/gui/vtk_view_widget.hpp
     ${PROJECT_SOURCE_DIR}/app/gui/live_plots.hpp)

@@ -129,7 +129,7 @@ TEST(Gui, TheEventLoopKeepsUpWhileTheEngineRunsFlatOut) {
   process_until([] { return false; }, 3s);
   // The worst gap between two view refreshes beyond the 33 ms period, decayed over time.
   // Not a timing assertion on the machine's speed: a stall means the GUI waited for the engine.
-  EXPECT_LT(w.worst_stall_ms(), 250.0);
+  EXPECT_LT(w.worst_stall_ms(), 50.0);  // issue 6: no stall over 50 ms
   RecordProperty("worst_stall_ms", std::to_string(w.worst_stall_ms()));
 }
 

@@ -28,9 +28,9 @@
 #include <QTimer>
 #include <QVBoxLayout>
 #include <fmt/format.h>
-#include <vtkRenderWindow.h>
 
 #include "app/gui/live_plots.hpp"
+#include "app/gui/view_thread.hpp"
 #include "app/gui/vtk_view_widget.hpp"
 #include "engine/particles.hpp"
 #include "engine/scene_loader.hpp"
@@ -70,20 +70,22 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
 MainWindow::~MainWindow() {
   timer_->stop();
-  runner_.reset();  // stops the engine thread first
+  runner_.reset();       // stops the engine thread first
+  view_thread_.reset();  // then the drawing thread
 }
 
 void MainWindow::build_ui() {
   view_widget_ = new VtkViewWidget(this);
   setCentralWidget(view_widget_);
-  view_ = std::make_unique<render::RiserView>(view_widget_->render_window());
+  // Pictures are drawn on their own thread; a finished one is posted back to this thread.
+  view_thread_ = std::make_unique<ViewThread>(
+      [this] { QMetaObject::invokeMethod(this, [this] { picture_ready(); }, Qt::QueuedConnection); });
   connect(view_widget_, &VtkViewWidget::resized, this, [this] { drawn_serial_ = 0; });
   // Mouse: drag moves the magnified window up and down, the wheel zooms it.
   connect(view_widget_, &VtkViewWidget::dragged, this, [this](double dy) {
-    if (!view_) return;
     follow_->setChecked(false);
     const double shown = zoom_window_m_ > 0.0 ? zoom_window_m_ : scene_.domain.width * 1.2;
-    const double y = view_->zoom_center() + dy * shown;
+    const double y = view_thread_->zoom_center() + dy * shown;
     zoom_height_->setValue(static_cast<int>(std::lround(1000.0 * y / std::max(scene_.domain.height, 1e-9))));
   });
   connect(view_widget_, &VtkViewWidget::wheel_turned, this, [this](double steps) {
@@ -364,14 +366,13 @@ void MainWindow::update_locked_info() {
 }
 
 void MainWindow::view_options_changed() {
-  if (!view_) return;
   render::ViewOptions o;
   o.field = *render::field_from_name(field_->currentText().toStdString());
   o.color = *render::particle_color_from_name(color_->currentText().toStdString());
   o.arrows = arrows_->isChecked();
   o.zoom_height_m = zoom_window_m_;
   if (!follow_->isChecked()) o.zoom_center = scene_.domain.height * zoom_height_->value() / 1000.0;
-  view_->set_options(o);
+  view_options_ = o;
   drawn_serial_ = 0;  // redraw with the new options
 }
 
@@ -392,13 +393,16 @@ void MainWindow::refresh_from_engine() {
     on_stopped();
     return;
   }
-  if (!view_ || st.snapshot_serial == drawn_serial_) return;
+  if (st.snapshot_serial == drawn_serial_) return;
   const auto snapshot = runner_->latest();
   drawn_serial_ = st.snapshot_serial;
-  view_->show(*snapshot);
-  view_widget_->render();
+  view_thread_->request(snapshot, view_options_, view_widget_->width(), view_widget_->height());
   plots_->add(*snapshot, sphere_mass(scene_.particles.diameter_m, scene_.particles.density_kg_m3),
               scene_.particles.diameter_m);
+}
+
+void MainWindow::picture_ready() {
+  view_widget_->set_image(view_thread_->image());
   if (recording_dir_) {
     view_widget_->image().save(
         QString::fromStdString((*recording_dir_ / render::frame_name(recorded_frames_++)).string()));
@@ -406,9 +410,11 @@ void MainWindow::refresh_from_engine() {
 }
 
 bool MainWindow::save_picture(const QString& file) {
-  if (view_ && runner_) {
-    view_->show(*runner_->latest());
-    view_widget_->render();
+  if (runner_) {
+    // The newest state, drawn now.
+    view_thread_->request(runner_->latest(), view_options_, view_widget_->width(), view_widget_->height());
+    view_thread_->wait_idle();
+    view_widget_->set_image(view_thread_->image());
   }
   const QImage image = grab().toImage();
   if (!image.save(file)) {

@@ -28,6 +28,7 @@ class QTimer;
 namespace riser::gui {
 
 class LivePlots;
+class ViewThread;
 class VtkViewWidget;
 
 class MainWindow : public QMainWindow {
@@ -76,7 +77,9 @@ class MainWindow : public QMainWindow {
   std::filesystem::path scene_dir_;
 
   VtkViewWidget* view_widget_ = nullptr;
-  std::unique_ptr<render::RiserView> view_;
+  std::unique_ptr<ViewThread> view_thread_;
+  render::ViewOptions view_options_;
+  void picture_ready();
   LivePlots* plots_ = nullptr;
   QTimer* timer_ = nullptr;
   std::uint64_t drawn_serial_ = 0;
