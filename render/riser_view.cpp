@@ -16,7 +16,9 @@
 #include <vtkFloatArray.h>
 #include <vtkGlyph3DMapper.h>
 #include <vtkGlyphSource2D.h>
+#include <vtkImageActor.h>
 #include <vtkImageData.h>
+#include <vtkImageMapper3D.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPointGaussianMapper.h>
@@ -114,9 +116,15 @@ struct RiserView::Impl {
     vtkNew<vtkPoints> points;
     vtkNew<vtkFloatArray> radius, value;
   };
-  ParticleCloud all_particles, zoom_cloud;
-  vtkNew<vtkPointGaussianMapper> zoom_particle_mapper, strip_particle_mapper;
-  vtkNew<vtkActor> zoom_particles, strip_particles;
+  ParticleCloud zoom_cloud;
+  vtkNew<vtkPointGaussianMapper> zoom_particle_mapper;
+  vtkNew<vtkActor> zoom_particles;
+  // In the strip a particle is far smaller than a pixel: the particles are binned into an
+  // image at the strip's pixel size, each occupied pixel coloured by its particles' mean
+  // value. Its cost does not grow with the number of particles the way splats do.
+  vtkNew<vtkImageData> strip_pixels;
+  vtkNew<vtkImageActor> strip_particles;
+  int strip_px_w = 1, strip_px_h = 1;
   // The gas field as cells of an image.
   vtkNew<vtkImageData> field;
   vtkNew<vtkFloatArray> field_value;
@@ -141,7 +149,7 @@ struct RiserView::Impl {
       r->InteractiveOff();
       window->AddRenderer(r);
     }
-    for (ParticleCloud* c : {&all_particles, &zoom_cloud}) {
+    for (ParticleCloud* c : {&zoom_cloud}) {
       c->radius->SetName("radius");
       c->value->SetName("value");
       c->points->SetDataTypeToFloat();
@@ -150,8 +158,7 @@ struct RiserView::Impl {
       c->data->GetPointData()->SetScalars(c->value);
     }
     zoom_particle_mapper->SetInputData(zoom_cloud.data);
-    strip_particle_mapper->SetInputData(all_particles.data);
-    for (vtkPointGaussianMapper* m : {zoom_particle_mapper.Get(), strip_particle_mapper.Get()}) {
+    for (vtkPointGaussianMapper* m : {zoom_particle_mapper.Get()}) {
       m->SetScaleArray("radius");
       m->SetSplatShaderCode(kDiskShader);
       m->SetTriangleScale(1.0f);
@@ -160,7 +167,8 @@ struct RiserView::Impl {
       m->ScalarVisibilityOn();
     }
     zoom_particles->SetMapper(zoom_particle_mapper);
-    strip_particles->SetMapper(strip_particle_mapper);
+    strip_particles->GetMapper()->SetInputData(strip_pixels);
+    strip_particles->InterpolateOff();
 
     field_value->SetName("field");
     field->GetCellData()->SetScalars(field_value);
@@ -290,11 +298,10 @@ struct RiserView::Impl {
 
   void update_particles(const Snapshot& s, double y0, double y1) {
     const std::vector<double> values = particle_values(s, options.color);
-    if (strip->GetDraw()) fill(all_particles, s, values, -1e300, 1e300);
     fill(zoom_cloud, s, values, y0, y1);
     const Range r = particle_range(s, options.color);
     if (particle_map.get(map_for(options.color), r)) {
-      for (vtkPointGaussianMapper* m : {zoom_particle_mapper.Get(), strip_particle_mapper.Get()}) {
+      for (vtkPointGaussianMapper* m : {zoom_particle_mapper.Get()}) {
         m->SetLookupTable(particle_map.lut);
         m->SetScalarRange(r.low, r.high);
       }
@@ -302,6 +309,38 @@ struct RiserView::Impl {
       particle_bar->VisibilityOn();
       particle_bar->SetTitle(label_of(options.color).c_str());
     }
+  }
+
+  void update_strip_pixels(const Snapshot& s, const std::vector<double>& values) {
+    const int w = strip_px_w, h = strip_px_h;
+    std::vector<float> sum(static_cast<std::size_t>(w) * h, 0.0f);
+    std::vector<int> count(sum.size(), 0);
+    const double sx = w / std::max(s.width_m, 1e-12), sy = h / std::max(s.height_m, 1e-12);
+    for (std::size_t i = 0; i < s.particles(); ++i) {
+      const int px = std::clamp(static_cast<int>(s.x[i] * sx), 0, w - 1);
+      const int py = std::clamp(static_cast<int>(s.y[i] * sy), 0, h - 1);
+      const auto k = static_cast<std::size_t>(py) * w + px;
+      sum[k] += static_cast<float>(values[i]);
+      ++count[k];
+    }
+    strip_pixels->SetDimensions(w, h, 1);
+    strip_pixels->SetSpacing(s.width_m / w, s.height_m / h, 1.0);
+    // Pixel centres: the image's points sit at the middle of each pixel's square.
+    strip_pixels->SetOrigin(0.5 * s.width_m / w, 0.5 * s.height_m / h, 0.001);
+    strip_pixels->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+    auto* rgba = static_cast<unsigned char*>(strip_pixels->GetScalarPointer());
+    double rgb[3];
+    for (std::size_t k = 0; k < sum.size(); ++k) {
+      unsigned char* px = rgba + 4 * k;
+      if (count[k] == 0) {
+        px[0] = px[1] = px[2] = px[3] = 0;  // transparent: the field shows through
+        continue;
+      }
+      particle_map.lut->GetColor(sum[k] / static_cast<float>(count[k]), rgb);
+      for (int c = 0; c < 3; ++c) px[c] = static_cast<unsigned char>(std::lround(255.0 * rgb[c]));
+      px[3] = 255;
+    }
+    strip_pixels->Modified();
   }
 
   void update_field(const Snapshot& s) {
@@ -402,10 +441,9 @@ struct RiserView::Impl {
       strip->SetViewport(kMarginPx / W, kMarginPx / H, (kMarginPx + strip_w) / W, (H - kMarginPx) / H);
       strip->DrawOn();
       parallel_camera(strip, 0.5 * wd, 0.5 * hd, 0.51 * hd);
-      // Sub-pixel particles in the strip are drawn at least 0.7 px in radius.
-      const double px_per_m = usable_h / (1.02 * hd);
-      const double r = s.radius.empty() ? 1.0 : s.radius.front();
-      strip_particle_mapper->SetScaleFactor(std::max(1.0, 0.7 / (r * px_per_m)));
+      // The particle image has the strip's pixels (the camera shows 1.02 times the height).
+      strip_px_w = std::max(1, static_cast<int>(std::lround(strip_w * 1.0)));
+      strip_px_h = std::max(1, static_cast<int>(std::lround(usable_h / 1.02)));
       zoom_x0 = kMarginPx + strip_w + 2.0 * kMarginPx;
       strip_particles->VisibilityOn();
     } else {
@@ -443,6 +481,8 @@ void RiserView::show(const Snapshot& snapshot) {
   impl_->update_domain(snapshot.width_m, snapshot.height_m);
   impl_->layout(snapshot);
   impl_->update_particles(snapshot, impl_->zoom_y0, impl_->zoom_y1);
+  if (impl_->strip->GetDraw())
+    impl_->update_strip_pixels(snapshot, particle_values(snapshot, impl_->options.color));
   impl_->update_field(snapshot);
   impl_->update_text(snapshot);
 }
