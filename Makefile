@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build demo test test-tsan test-long bench clean
+.PHONY: deps configure build demo test test-tsan test-asan test-long bench clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -27,6 +27,17 @@ demo: build
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -LE long
 	@$(MAKE) --no-print-directory test-tsan
+	@$(MAKE) --no-print-directory test-asan
+
+# The engine and CLI tests built with AddressSanitizer and UndefinedBehaviorSanitizer.
+ASAN_DIR ?= $(BUILD_DIR)-asan
+test-asan: deps
+	@cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRISER_SANITIZE=ON \
+	  -DRISER_BUILD_RENDER=OFF -DRISER_BUILD_GUI=OFF -DRISER_BUILD_BENCH=OFF > $(ASAN_DIR).configure.log 2>&1 \
+	  || (cat $(ASAN_DIR).configure.log; exit 1)
+	@cmake --build $(ASAN_DIR) -j $(JOBS)
+	@cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS) -LE long
 
 # The engine thread and its snapshot handoff built with -fsanitize=thread (engine only).
 TSAN_DIR ?= $(BUILD_DIR)-tsan
@@ -45,4 +56,5 @@ bench: build
 	@$(BUILD_DIR)/bin/riser_bench --benchmark_counters_tabular=true
 
 clean:
-	@rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log $(BUILD_DIR)-tsan $(BUILD_DIR)-tsan.configure.log
+	@rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log $(BUILD_DIR)-tsan $(BUILD_DIR)-tsan.configure.log \
+	  $(BUILD_DIR)-asan $(BUILD_DIR)-asan.configure.log

@@ -95,13 +95,14 @@ int run(const RunOptions& o) {
                                     ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(
                                                                      scene.output.checkpoint_interval_s / scene.dt_s)))
                                     : 0;
+  // Before the first line, so that whoever reads it may interrupt.
+  riser::app::install_interrupt_handler();
   if (!o.quiet)
     fmt::print(stderr, "riser: {} ({} particles, dt = {:g} s, {} t = {:g} s; stages: {})\n", scene.title,
                sim.particles().size(), scene.dt_s,
                o.resume.empty() ? "to" : fmt::format("resumed at t = {:g} s, to", sim.time()), scene.end_time_s,
                fmt::join(sim.profile().names(), ", "));
 
-  riser::app::install_interrupt_handler();
   riser::app::Progress progress(sim.time(), scene.end_time_s, !o.quiet);
   const auto wall_start = std::chrono::steady_clock::now();
   const auto target = static_cast<std::uint64_t>(std::llround(scene.end_time_s / scene.dt_s));

@@ -251,7 +251,11 @@ TEST(Cli, ResumedRunMatchesTheUninterruptedOne) {
 TEST(Cli, InterruptWritesACheckpointThatResumes) {
   const auto dir = temp_dir("interrupt");
   // SIGINT after a moment: the outputs so far and a checkpoint, exit 130.
-  const auto r = riser("run " + kPreset + " --until 1000 --out " + dir.string() + " 2>&1 & pid=$!; sleep 1; kill -INT $pid; wait $pid");
+  // Interrupt once the run has said it started (its handler is installed by then).
+  const std::string log = (dir / "log.txt").string();
+  const auto r = riser("run " + kPreset + " --until 1000 --out " + dir.string() + " >" + log + " 2>&1 & pid=$!; " +
+                       "for i in $(seq 300); do grep -q particles " + log + " && break; sleep 0.1; done; sleep 0.3; " +
+                       "kill -INT $pid; wait $pid; s=$?; cat " + log + "; exit $s");
   EXPECT_EQ(r.status, 130) << r.output;
   EXPECT_NE(r.output.find("--resume"), std::string::npos) << r.output;
   ASSERT_TRUE(fs::exists(dir / "checkpoint.rck"));
