@@ -12,10 +12,13 @@
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QPushButton>
+#include <QSlider>
+#include <QWheelEvent>
 #include <QTest>
 #include <vtkImageData.h>
 
 #include "app/gui/main_window.hpp"
+#include "engine/scene_loader.hpp"
 #include "render/image_io.hpp"
 
 namespace riser::gui {
@@ -107,6 +110,74 @@ TEST(Gui, PauseStepResumeReset) {
   QTest::mouseClick(button(w, "Reset"), Qt::LeftButton);
   EXPECT_EQ(w.runner()->wait_until(0, 5s).steps, 0u);
   EXPECT_DOUBLE_EQ(w.runner()->status().time_s, 0.0);
+}
+
+TEST(Gui, SaveTheChangedSceneAsANewPreset) {
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(w.open_preset("riser-section"));
+  Simulation::LiveParameters p = w.runner()->status().parameters;
+  p.particle.e = 1.0;
+  p.particle.mu = 0.0;
+  p.gas_velocity_m_s = 7.5;
+  w.set_live(p);
+  w.runner()->step_once();
+  w.runner()->wait_until(1, 5s);
+  const fs::path file = fs::temp_directory_path() / "riserlab_saved.toml";
+  ASSERT_TRUE(w.save_scene(QString::fromStdString(file.string())));
+  const Scene saved = load_scene(file);
+  EXPECT_EQ(saved.particle_collision.e, 1.0);
+  EXPECT_EQ(saved.particle_collision.mu, 0.0);
+  EXPECT_EQ(saved.gas.inflow_velocity_m_s, 7.5);
+  EXPECT_EQ(saved.domain.height, 0.4);  // the rest of the scene as it was
+  EXPECT_NE(saved.title.find("(changed)"), std::string::npos);
+}
+
+TEST(Gui, RecordAMovieOfTheRunningView) {
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(w.open_preset("riser-section"));
+  const fs::path movie = fs::temp_directory_path() / "riserlab_movie.mp4";
+  fs::remove(movie);
+  w.start_recording(QString::fromStdString(movie.string()));
+  w.play();
+  process_until([] { return false; }, 1500ms);
+  w.pause();
+  EXPECT_TRUE(w.stop_recording());
+  EXPECT_TRUE(fs::exists(movie));
+  EXPECT_GT(fs::file_size(movie), 1000u);
+  EXPECT_FALSE(fs::exists(movie.string() + ".frames"));
+}
+
+TEST(Gui, DragAndWheelMoveAndZoomTheMagnifiedWindow) {
+  MainWindow w;
+  w.resize(1200, 800);
+  w.show();
+  ASSERT_TRUE(w.open_preset("riser-non-ideal"));
+  process_until([] { return false; }, 300ms);
+  QWidget* view = w.centralWidget();
+  QSlider* height = w.findChild<QSlider*>();
+  QCheckBox* follow = nullptr;
+  for (QCheckBox* c : w.findChildren<QCheckBox*>())
+    if (c->text() == "follow the densest region") follow = c;
+  ASSERT_TRUE(height && follow);
+  const int before = height->value();
+  // Drag downwards: the window moves up the riser, and stops following the clusters.
+  QTest::mousePress(view, Qt::LeftButton, {}, QPoint(200, 200));
+  QMouseEvent move(QEvent::MouseMove, QPointF(200, 600), view->mapToGlobal(QPointF(200, 600)), Qt::NoButton,
+                   Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(view, &move);
+  QTest::mouseRelease(view, Qt::LeftButton, {}, QPoint(200, 600));
+  EXPECT_FALSE(follow->isChecked());
+  EXPECT_NE(height->value(), before);
+  // The wheel zooms: a picture taken before and after differs.
+  process_until([] { return false; }, 300ms);
+  const QImage a = w.view_image();
+  QWheelEvent wheel(QPointF(200, 200), view->mapToGlobal(QPointF(200, 200)), QPoint(), QPoint(0, 360), Qt::NoButton,
+                    Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(view, &wheel);
+  process_until([] { return false; }, 500ms);
+  EXPECT_NE(a, w.view_image());
 }
 
 TEST(Gui, ClosingDuringARunStopsCleanly) {

@@ -428,7 +428,11 @@ QImage MainWindow::view_image() const { return view_widget_->image(); }
 
 void MainWindow::save_scene_as() {
   const QString f = QFileDialog::getSaveFileName(this, "Save scene as a preset", "my-preset.toml", "Scenes (*.toml)");
-  if (f.isEmpty() || !runner_) return;
+  if (!f.isEmpty()) save_scene(f);
+}
+
+bool MainWindow::save_scene(const QString& file) {
+  if (!runner_) return false;
   const Simulation::LiveParameters p = runner_->status().parameters;
   std::vector<std::string> o = scene_overrides_;
   auto add = [&](const std::string& k, const std::string& v) { o.push_back(k + "=" + v); };
@@ -442,32 +446,58 @@ void MainWindow::save_scene_as() {
     add("forces.magnus_lift", p.magnus_lift ? "true" : "false");
     add("forces.fluid_torque", p.fluid_torque ? "true" : "false");
   }
-  add("title", "\"" + scene_.title + " (changed)\"");
+  if (!(p == Simulation::LiveParameters{scene_.particle_collision, scene_.wall_collision,
+                                        scene_.gas.inflow_velocity_m_s, scene_.forces.shear_lift,
+                                        scene_.forces.magnus_lift, scene_.forces.fluid_torque}))
+    add("title", fmt::format("\"{} (changed)\"", scene_.title));
   try {
     const std::string text = scene_text_with_overrides(scene_text_, scene_source_, scene_dir_, o);
-    std::ofstream(f.toStdString()) << text;
+    std::ofstream out(file.toStdString());
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + file.toStdString());
+    statusBar()->showMessage("scene saved: " + file, 5000);
+    return true;
   } catch (const SceneError& e) {
     show_error(QString::fromStdString(e.problems().empty() ? "cannot save" : e.problems().front()));
+  } catch (const std::exception& e) {
+    show_error(e.what());
   }
+  return false;
 }
 
 void MainWindow::toggle_recording() {
-  if (!recording_dir_) {
-    movie_file_ = QFileDialog::getSaveFileName(this, "Record movie to", "riserlab.mp4", "MP4 (*.mp4)");
-    if (movie_file_.isEmpty()) return;
-    recording_dir_ = std::filesystem::path(movie_file_.toStdString() + ".frames");
-    std::filesystem::create_directories(*recording_dir_);
-    recorded_frames_ = 0;
+  if (recording_dir_) {
+    stop_recording();
     return;
   }
+  const QString f = QFileDialog::getSaveFileName(this, "Record movie to", "riserlab.mp4", "MP4 (*.mp4)");
+  if (!f.isEmpty()) start_recording(f);
+}
+
+void MainWindow::start_recording(const QString& file) {
+  movie_file_ = file;
+  recording_dir_ = std::filesystem::path(file.toStdString() + ".frames");
+  std::error_code ec;
+  std::filesystem::remove_all(*recording_dir_, ec);
+  std::filesystem::create_directories(*recording_dir_, ec);
+  recorded_frames_ = 0;
+  statusBar()->showMessage("recording to " + file, 3000);
+}
+
+bool MainWindow::stop_recording() {
+  if (!recording_dir_) return false;
+  bool ok = false;
   try {
+    if (recorded_frames_ == 0) throw std::runtime_error("no frames were drawn while recording");
     render::encode_movie(*recording_dir_, 1000.0 / kRefreshMs, movie_file_.toStdString());
     std::filesystem::remove_all(*recording_dir_);
     statusBar()->showMessage("movie saved: " + movie_file_, 5000);
+    ok = true;
   } catch (const std::exception& e) {
     show_error(e.what());
   }
   recording_dir_.reset();
+  return ok;
 }
 
 void MainWindow::show_error(const QString& what) {

@@ -50,6 +50,12 @@ class MainWindow : public QMainWindow {
   // The VTK view's latest picture alone (deterministic for a given run: the image baseline).
   QImage view_image() const;
   void set_live(const Simulation::LiveParameters& p);
+  // Writes the scene with the live parameters as they are now (a new preset); false on error.
+  bool save_scene(const QString& file);
+  // Records every drawn frame from now on; stop_recording() encodes them into `file`.
+  void start_recording(const QString& file);
+  bool stop_recording();
+  bool recording() const { return recording_dir_.has_value(); }
   // The longest time the GUI's event loop went without running, over the last second (ms).
   double worst_stall_ms() const { return worst_stall_ms_; }
   // Called when the run reaches its stop time (automation).
