@@ -38,21 +38,27 @@ std::string label_of(const fs::path& run) {
   return run.filename().string();
 }
 
+// One curve per run from a profile file with columns x_column, solids_fraction and
+// standard_error; x is multiplied by x_scale.
+void add_profile_curves(const PlotOptions& o, const std::string& file, const std::string& x_column, double x_scale,
+                        render::ChartSpec& spec) {
+  for (std::size_t k = 0; k < o.runs.size(); ++k) {
+    const render::CsvTable t = render::read_csv(fs::path(o.runs[k]) / file);
+    render::Curve c;
+    c.label = k < o.labels.size() ? o.labels[k] : label_of(o.runs[k]);
+    for (double x : t.column(x_column)) c.x.push_back(x_scale * x);
+    c.y = t.column("solids_fraction");
+    c.error = t.column("standard_error");
+    spec.curves.push_back(std::move(c));
+  }
+}
+
 render::ChartSpec profile_chart(const PlotOptions& o) {
   render::ChartSpec spec;
   spec.title = o.title.empty() ? fmt::format("Time-averaged solids fraction at y = {:g} m", o.height_m) : o.title;
   spec.x_label = "x (mm)";
   spec.y_label = "solids volume fraction 1 - eps";
-  for (std::size_t k = 0; k < o.runs.size(); ++k) {
-    const fs::path file = fs::path(o.runs[k]) / fmt::format("profile_{:.3f}m.csv", o.height_m);
-    const render::CsvTable t = render::read_csv(file);
-    render::Curve c;
-    c.label = k < o.labels.size() ? o.labels[k] : label_of(o.runs[k]);
-    for (double x : t.column("x_m")) c.x.push_back(1e3 * x);
-    c.y = t.column("solids_fraction");
-    c.error = t.column("standard_error");
-    spec.curves.push_back(std::move(c));
-  }
+  add_profile_curves(o, fmt::format("profile_{:.3f}m.csv", o.height_m), "x_m", 1e3, spec);
   return spec;
 }
 
@@ -61,15 +67,7 @@ render::ChartSpec axial_chart(const PlotOptions& o) {
   spec.title = o.title.empty() ? "Time-averaged axial solids profile" : o.title;
   spec.x_label = "height y (m)";
   spec.y_label = "solids volume fraction 1 - eps (row average)";
-  for (std::size_t k = 0; k < o.runs.size(); ++k) {
-    const render::CsvTable t = render::read_csv(fs::path(o.runs[k]) / "axial_profile.csv");
-    render::Curve c;
-    c.label = k < o.labels.size() ? o.labels[k] : label_of(o.runs[k]);
-    c.x = t.column("y_m");
-    c.y = t.column("solids_fraction");
-    c.error = t.column("standard_error");
-    spec.curves.push_back(std::move(c));
-  }
+  add_profile_curves(o, "axial_profile.csv", "y_m", 1.0, spec);
   return spec;
 }
 
