@@ -30,11 +30,11 @@ class ByteWriter {
   void put_vector(const std::vector<T>& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     put<std::uint64_t>(v.size());
-    bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    if (!v.empty()) bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
   void put_string(std::string_view s) {
     put<std::uint64_t>(s.size());
-    bytes_.append(s.data(), s.size());
+    if (!s.empty()) bytes_.append(s.data(), s.size());
   }
   // A section name, checked on reading: a misaligned reader stops at the next tag.
   void tag(std::string_view name) { put_string(name); }
@@ -63,7 +63,8 @@ class ByteReader {
     const auto n = get<std::uint64_t>(what);
     if (n > (bytes_.size() - pos_) / sizeof(T)) fail(what, "its length runs past the end");
     std::vector<T> v(static_cast<std::size_t>(n));
-    std::memcpy(v.data(), bytes_.data() + pos_, v.size() * sizeof(T));
+    // memcpy from or to a null pointer is undefined even for zero bytes (an empty vector).
+    if (!v.empty()) std::memcpy(v.data(), bytes_.data() + pos_, v.size() * sizeof(T));
     pos_ += v.size() * sizeof(T);
     return v;
   }
