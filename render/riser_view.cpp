@@ -296,8 +296,7 @@ struct RiserView::Impl {
     cloud.data->Modified();
   }
 
-  void update_particles(const Snapshot& s, double y0, double y1) {
-    const std::vector<double> values = particle_values(s, options.color);
+  void update_particles(const Snapshot& s, const std::vector<double>& values, double y0, double y1) {
     fill(zoom_cloud, s, values, y0, y1);
     const Range r = particle_range(s, options.color);
     if (particle_map.get(map_for(options.color), r)) {
@@ -480,9 +479,10 @@ double RiserView::zoom_center() const { return impl_->zoom_center; }
 void RiserView::show(const Snapshot& snapshot) {
   impl_->update_domain(snapshot.width_m, snapshot.height_m);
   impl_->layout(snapshot);
-  impl_->update_particles(snapshot, impl_->zoom_y0, impl_->zoom_y1);
-  if (impl_->strip->GetDraw())
-    impl_->update_strip_pixels(snapshot, particle_values(snapshot, impl_->options.color));
+  // The colouring values once per frame, for the magnified window and the strip.
+  const std::vector<double> values = particle_values(snapshot, impl_->options.color);
+  impl_->update_particles(snapshot, values, impl_->zoom_y0, impl_->zoom_y1);
+  if (impl_->strip->GetDraw()) impl_->update_strip_pixels(snapshot, values);
   impl_->update_field(snapshot);
   impl_->update_text(snapshot);
 }
