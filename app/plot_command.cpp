@@ -1,4 +1,5 @@
 #include "app/plot_command.hpp"
+#include "app/size_option.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -195,13 +196,12 @@ CLI::App* add_plot_command(CLI::App& app, PlotOptions& o) {
 }
 
 int run_plot(const PlotOptions& o) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(o.size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 64 || h < 64 ||
-      w > 8192 || h > 8192) {
+  const auto size = parse_size(o.size, 64, 64);
+  if (!size) {
     fmt::print(stderr, "riser: error: --size '{}': expected WIDTHxHEIGHT, each 64 to 8192\n", o.size);
     return 2;
   }
+  const auto [w, h] = *size;
   render::ChartSpec spec;
   try {
     if (o.kind == "snapshot") return draw_snapshot(o, w, h);

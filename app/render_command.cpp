@@ -9,6 +9,7 @@
 
 #include "app/progress.hpp"
 #include "app/run_setup.hpp"
+#include "app/size_option.hpp"
 #include "engine/event_driver.hpp"
 #include "engine/snapshot.hpp"
 #include "render/frame_pipeline.hpp"
@@ -23,13 +24,11 @@ struct BadOption {
   std::string message;
 };
 
-std::pair<int, int> parse_size(const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 64 ||
-      h < 64 || w > 8192 || h > 8192)
+std::pair<int, int> frame_size(const std::string& text) {
+  const auto size = parse_size(text, 64, 64);
+  if (!size)
     throw BadOption{fmt::format("--size '{}': expected WIDTHxHEIGHT in pixels, each 64 to 8192, e.g. 1280x720", text)};
-  return {w, h};
+  return *size;
 }
 
 render::ViewOptions parse_view(const RenderOptions& o) {
@@ -84,7 +83,7 @@ int run_render(const RenderOptions& o) {
     if (o.scene.empty() == o.resume.empty()) throw BadOption{"render: give a scene file or --resume CHECKPOINT"};
     if (!o.resume.empty() && !o.overrides.empty())
       throw BadOption{"render: --set cannot change a resumed run; use --until to run longer"};
-    std::tie(settings.width, settings.height) = parse_size(o.size);
+    std::tie(settings.width, settings.height) = frame_size(o.size);
     settings.view = parse_view(o);
   } catch (const BadOption& e) {
     fmt::print(stderr, "riser: error: {}\n", e.message);

@@ -10,6 +10,7 @@
 #include <QTimer>
 
 #include "app/gui/main_window.hpp"
+#include "app/size_option.hpp"
 #include "engine/version.hpp"
 
 int main(int argc, char** argv) {
@@ -34,12 +35,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return cli.exit(e) == 0 ? 0 : 2;
   }
-  int w = 1400, h = 900;
-  char x = 0;
-  if (std::sscanf(size.c_str(), "%d%c%d", &w, &x, &h) != 3 || x != 'x' || w < 320 || h < 240) {
-    std::fprintf(stderr, "riserlab: error: --size '%s': expected WIDTHxHEIGHT, at least 320x240\n", size.c_str());
+  const auto window_size = riser::app::parse_size(size, 320, 240);
+  if (!window_size) {
+    std::fprintf(stderr, "riserlab: error: --size '%s': expected WIDTHxHEIGHT, 320x240 to 8192x8192\n", size.c_str());
     return 2;
   }
+  const auto [w, h] = *window_size;
 
   riser::gui::MainWindow window;
   window.resize(w, h);
