@@ -40,6 +40,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+find_package(LAPACK REQUIRED)  # the banded pressure-correction solve (engine/banded_spd_solver)
 
 configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/engine/version.hpp @ONLY)
 

@@ -2,6 +2,7 @@
 # nlohmann-json.
 add_library(riser_engine STATIC
   atomic_file.cpp
+  banded_spd_solver.cpp
   calendar_queue.cpp
   checkpoint.cpp
   cell_grid.cpp
@@ -16,13 +17,15 @@ add_library(riser_engine STATIC
   live_runner.cpp
   particle_forces.cpp
   placement.cpp
+  pressure_correction.cpp
   run_recorder.cpp
   scene_loader.cpp
   simulation.cpp
   snapshot.cpp
   void_fraction.cpp
+  worker_pool.cpp
 )
 target_include_directories(riser_engine PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(riser_engine
   PUBLIC fmt::fmt Eigen3::Eigen Threads::Threads
-  PRIVATE riser_options tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ZLIB::ZLIB)
+  PRIVATE riser_options tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ZLIB::ZLIB LAPACK::LAPACK)

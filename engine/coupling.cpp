@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace riser {
 namespace {
@@ -63,25 +64,29 @@ NodeWeights v_node_weights(const GasGridSpec& g, double x, double y) {
                          periodic_y ? g.ny : 0);
 }
 
-Vec2 interpolate_gas_velocity(const GasSolver& gas, double x, double y) {
-  const NodeWeights wu = u_node_weights(gas.grid(), x, y);
-  const NodeWeights wv = v_node_weights(gas.grid(), x, y);
+GasNodeWeights gas_node_weights(const GasGridSpec& grid, double x, double y) {
+  return {u_node_weights(grid, x, y), v_node_weights(grid, x, y)};
+}
+
+Vec2 interpolate_gas_velocity(const GasSolver& gas, const GasNodeWeights& w) {
   Vec2 u;
   for (int k = 0; k < 4; ++k) {
-    u.x += wu.w[k] * gas.u()(wu.i[k], wu.j[k]);
-    u.y += wv.w[k] * gas.v()(wv.i[k], wv.j[k]);
+    u.x += w.u.w[k] * gas.u()(w.u.i[k], w.u.j[k]);
+    u.y += w.v.w[k] * gas.v()(w.v.i[k], w.v.j[k]);
   }
   return u;
 }
 
-GasGradients gas_gradients(const GasSolver& gas, double x, double y) {
+Vec2 interpolate_gas_velocity(const GasSolver& gas, double x, double y) {
+  return interpolate_gas_velocity(gas, gas_node_weights(gas.grid(), x, y));
+}
+
+GasGradients gas_gradients(const GasSolver& gas, const GasNodeWeights& w) {
   // d/dx of the bilinear v interpolation and d/dy of the bilinear u interpolation: the
   // weights (1 - fs)(1 - ft), fs (1 - ft), (1 - fs) ft, fs ft differentiate to
   // (-(1 - ft), (1 - ft), -ft, ft) / dx (and likewise in y).
-  const GasGridSpec& g = gas.grid();
   const double dx = gas.dx(), dy = gas.dy();
-  const NodeWeights wv = v_node_weights(g, x, y);
-  const NodeWeights wu = u_node_weights(g, x, y);
+  const NodeWeights &wu = w.u, &wv = w.v;
   // Recover the fractional positions from the weights: w1 + w3 = fs, w2 + w3 = ft.
   const double ft_v = wv.w[2] + wv.w[3];
   const double fs_u = wu.w[1] + wu.w[3];
@@ -92,27 +97,38 @@ GasGradients gas_gradients(const GasSolver& gas, double x, double y) {
   return {dvdx, dvdx - dudy};
 }
 
-void add_reaction(GasSolver& gas, double x, double y, Vec2 f, double depth) {
+GasGradients gas_gradients(const GasSolver& gas, double x, double y) {
+  return gas_gradients(gas, gas_node_weights(gas.grid(), x, y));
+}
+
+void add_reaction(GasSolver& gas, const GasNodeWeights& w, Vec2 f, double depth) {
   const double volume = gas.dx() * gas.dy() * depth;
-  const NodeWeights wu = u_node_weights(gas.grid(), x, y);
-  const NodeWeights wv = v_node_weights(gas.grid(), x, y);
   for (int k = 0; k < 4; ++k) {
-    gas.source_x()(wu.i[k], wu.j[k]) -= wu.w[k] * f.x / volume;
-    gas.source_y()(wv.i[k], wv.j[k]) -= wv.w[k] * f.y / volume;
+    gas.source_x()(w.u.i[k], w.u.j[k]) -= w.u.w[k] * f.x / volume;
+    gas.source_y()(w.v.i[k], w.v.j[k]) -= w.v.w[k] * f.y / volume;
   }
+}
+
+void add_reaction(GasSolver& gas, double x, double y, Vec2 f, double depth) {
+  add_reaction(gas, gas_node_weights(gas.grid(), x, y), f, depth);
 }
 
 void compute_void_fraction(const ParticleArrays& p, PorosityModel model, GasSolver& gas) {
   const GasGridSpec& g = gas.grid();
   const double dx = gas.dx(), dy = gas.dy(), cell = dx * dy;
-  Field2D& eps = gas.void_fraction_next();
-  Field2D solid(g.nx, g.ny, 0.0);
+  // The solid area is summed in the void-fraction field itself, then converted in place.
+  Field2D& solid = gas.void_fraction_next();
+  solid.fill(0.0);
   const bool wrap = periodic_x(g);
   for (std::size_t n = 0; n < p.size(); ++n) {
     const double r = p.radius[n], cx = p.x[n], cy = p.y[n];
     const int i0 = static_cast<int>(std::floor((cx - r) / dx)), i1 = static_cast<int>(std::floor((cx + r) / dx));
     const int j0 = std::max(0, static_cast<int>(std::floor((cy - r) / dy)));
     const int j1 = std::min(g.ny - 1, static_cast<int>(std::floor((cy + r) / dy)));
+    if (i0 == i1 && j0 == j1 && i0 >= 0 && i0 < g.nx && cy - r >= j0 * dy && cy + r < (j0 + 1) * dy) {
+      solid(i0, j0) += std::numbers::pi * r * r;
+      continue;
+    }
     for (int i = i0; i <= i1; ++i) {
       int ic = i;
       if (wrap) {
@@ -126,7 +142,7 @@ void compute_void_fraction(const ParticleArrays& p, PorosityModel model, GasSolv
   }
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i)
-      eps(i, j) = void_fraction_3d(std::max(0.0, 1.0 - solid(i, j) / cell), model);
+      solid(i, j) = void_fraction_3d(std::max(0.0, 1.0 - solid(i, j) / cell), model);
 }
 
 }  // namespace riser

@@ -26,8 +26,16 @@ struct NodeWeights {
 NodeWeights u_node_weights(const GasGridSpec& grid, double x, double y);
 NodeWeights v_node_weights(const GasGridSpec& grid, double x, double y);
 
+// Both lattices' weights at a point: computed once per particle and step, they serve the
+// interpolation, the gradients and the reaction alike.
+struct GasNodeWeights {
+  NodeWeights u, v;
+};
+GasNodeWeights gas_node_weights(const GasGridSpec& grid, double x, double y);
+
 // The gas velocity at (x, y).
 Vec2 interpolate_gas_velocity(const GasSolver& gas, double x, double y);
+Vec2 interpolate_gas_velocity(const GasSolver& gas, const GasNodeWeights& w);
 
 // The velocity gradients the lift forces and the torque need at (x, y), from the
 // derivatives of the same bilinear interpolation: d u_y / dx (the shear of Eq. 5) and the
@@ -37,13 +45,17 @@ struct GasGradients {
   double vorticity = 0.0;
 };
 GasGradients gas_gradients(const GasSolver& gas, double x, double y);
+GasGradients gas_gradients(const GasSolver& gas, const GasNodeWeights& w);
 
 // Adds the reaction of a force F (N) exerted by the gas on a particle at (x, y) to the gas
 // momentum source: -F w / (dx dy D) on each node, D the slab depth (MODEL.md 1).
 void add_reaction(GasSolver& gas, double x, double y, Vec2 force_n, double slab_depth_m);
+void add_reaction(GasSolver& gas, const GasNodeWeights& w, Vec2 force_n, double slab_depth_m);
 
 // Fills the void fraction at the new time level from the particles (exact disk-cell areas,
-// then the porosity model). Parts of particles outside the grid are ignored.
+// then the porosity model). Parts of particles outside the grid are ignored. A disk inside
+// one cell, most of them when cells are ten diameters wide, adds pi r^2 without the
+// closed-form overlap.
 void compute_void_fraction(const ParticleArrays& p, PorosityModel model, GasSolver& gas);
 
 }  // namespace riser

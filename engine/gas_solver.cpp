@@ -1,12 +1,13 @@
 #include "engine/gas_solver.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <vector>
 
-#include <Eigen/IterativeLinearSolvers>
-#include <Eigen/SparseCholesky>
-#include <Eigen/SparseCore>
+#include <Eigen/Core>
+
+#include "engine/pressure_correction.hpp"
 
 namespace riser {
 namespace {
@@ -14,28 +15,16 @@ namespace {
 constexpr int kLeft = 0, kRight = 1, kBottom = 2, kTop = 3;
 
 // Van Leer's limiter (a bounded second-order face value): phi_f = phi_U + psi(r)/2 (phi_D -
-// phi_U), r = (phi_U - phi_UU)/(phi_D - phi_U), psi = (r + |r|)/(1 + |r|).
+// phi_U), r = (phi_U - phi_UU)/(phi_D - phi_U), psi = (r + |r|)/(1 + |r|). With a = phi_U -
+// phi_UU and b = phi_D - phi_U this is phi_U + a b / (a + b) where a b > 0, else phi_U:
+// the same value with one division instead of two.
 double face_value(double uu, double u, double d, ConvectionScheme scheme) {
   if (scheme == ConvectionScheme::upwind) return u;
-  const double den = d - u;
-  if (std::abs(den) < 1e-300) return u;
-  const double r = (u - uu) / den;
-  const double psi = (r + std::abs(r)) / (1.0 + std::abs(r));
-  return u + 0.5 * psi * den;
+  const double a = u - uu, b = d - u;
+  return a * b > 0.0 ? u + a * b / (a + b) : u;
 }
 
 }  // namespace
-
-struct GasSolver::PressureSystem {
-  Eigen::SparseMatrix<double> matrix;
-  // Cells are numbered row by row, so the matrix is banded (bandwidth nx): the natural
-  // ordering keeps the fill inside the band, and a fill-reducing permutation would only
-  // cost time (measured: docs/performance.md).
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt;
-  bool analysed = false;
-  Field2D eps;  // the void fraction it was built for
-  double dt = 0.0;
-};
 
 GasSolver::~GasSolver() = default;
 GasSolver::GasSolver(GasSolver&&) noexcept = default;
@@ -57,7 +46,11 @@ GasSolver::GasSolver(const GasGridSpec& grid, const GasProperties& gas,
       u_(grid.nx + 1, grid.ny, 0.0),
       v_(grid.nx, grid.ny + 1, 0.0),
       src_u_(grid.nx + 1, grid.ny, 0.0),
-      src_v_(grid.nx, grid.ny + 1, 0.0) {
+      src_v_(grid.nx, grid.ny + 1, 0.0),
+      u_star_(u_),
+      v_star_(v_),
+      pcor_(grid.nx, grid.ny, 0.0),
+      pressure_(std::make_unique<PressureCorrection>(grid.nx, grid.ny, periodic_x(), periodic_y())) {
   apply_scalar_boundaries(eps_, false);
   apply_scalar_boundaries(rho_, false);
   apply_scalar_boundaries(p_, true);
@@ -266,18 +259,11 @@ GasStepReport GasSolver::correct_pressure(double dt, Field2D& us, Field2D& vs) {
                        grid_.sides[kBottom].kind == GasBoundaryKind::outflow,
                        grid_.sides[kTop].kind == GasBoundaryKind::outflow};
 
-  bool rebuild = !system_ || system_->dt != dt;
-  if (!rebuild) {
-    for (int j = -1; j <= ny && !rebuild; ++j)
-      for (int i = -1; i <= nx; ++i)
-        if (system_->eps(i, j) != eps_next_(i, j)) {
-          rebuild = true;
-          break;
-        }
-  }
-  std::vector<Eigen::Triplet<double>> entries;
-  if (rebuild) entries.reserve(5 * n);
-  Eigen::VectorXd rhs(n);
+  std::vector<double>& diag = pressure_->diag();
+  std::vector<double>& west = pressure_->west();
+  std::vector<double>& south = pressure_->south();
+  Eigen::VectorXd& rhs = rhs_;
+  rhs.resize(n);
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
       const int row = id(i, j);
@@ -287,62 +273,29 @@ GasStepReport GasSolver::correct_pressure(double dt, Field2D& us, Field2D& vs) {
                           (eps_face_y(i, j + 1) * rho_face_y(i, j + 1) * vs(i, j + 1) -
                            eps_face_y(i, j) * rho_face_y(i, j) * vs(i, j)) / dy_;
       rhs[row] = -((eps_next_(i, j) * rho_(i, j) - eps_old_(i, j) * rho_old_(i, j)) / dt + flux);
-      if (!rebuild) continue;
-      double diag = eps_next_(i, j) * c / dt;
-      auto couple = [&](bool interior, bool outflow, int ni, int nj, double eps_f, double h) {
+      double d = eps_next_(i, j) * c / dt;
+      // The coefficient of a face, dt eps_f / h^2; on an outflow face p' = 0 doubles it
+      // into the diagonal.
+      auto face = [&](bool interior, bool outflow, double eps_f, double h) {
         const double a = dt * eps_f / (h * h);
-        if (interior) {
-          diag += a;
-          // Only the lower triangle is read by the factorisation.
-          const int col = id(ni, nj);
-          if (col < row) entries.emplace_back(row, col, -a);
-        } else if (outflow) {
-          diag += 2.0 * a;  // p' = 0 on the outflow face
-        }
+        if (interior) d += a;
+        else if (outflow) d += 2.0 * a;
+        return interior ? a : 0.0;
       };
-      couple(i > 0 || periodic_x(), out[kLeft], (i + nx - 1) % nx, j, eps_face_x(i, j), dx_);
-      couple(i < nx - 1 || periodic_x(), out[kRight], (i + 1) % nx, j, eps_face_x(i + 1, j), dx_);
-      couple(j > 0 || periodic_y(), out[kBottom], i, (j + ny - 1) % ny, eps_face_y(i, j), dy_);
-      couple(j < ny - 1 || periodic_y(), out[kTop], i, (j + 1) % ny, eps_face_y(i, j + 1), dy_);
-      entries.emplace_back(row, row, diag);
+      west[row] = face(i > 0 || periodic_x(), out[kLeft], eps_face_x(i, j), dx_);
+      face(i < nx - 1 || periodic_x(), out[kRight], eps_face_x(i + 1, j), dx_);
+      south[row] = face(j > 0 || periodic_y(), out[kBottom], eps_face_y(i, j), dy_);
+      face(j < ny - 1 || periodic_y(), out[kTop], eps_face_y(i, j + 1), dy_);
+      diag[row] = d;
     }
   }
-  if (rebuild) {
-    if (!system_) system_ = std::make_unique<PressureSystem>();
-    system_->matrix.resize(n, n);
-    system_->matrix.setFromTriplets(entries.begin(), entries.end());
-    // The pattern never changes: analyse once, refactorise when the values change.
-    if (!system_->analysed) {
-      system_->ldlt.analyzePattern(system_->matrix);
-      system_->analysed = true;
-    }
-    system_->ldlt.factorize(system_->matrix);
-    system_->eps = eps_next_;
-    system_->dt = dt;
-  }
-  // A direct sparse Cholesky (LDL^T): the riser grid is narrow, so the band is small and a
-  // factorisation costs less than the conjugate-gradient iterations it replaces (measured
-  // in docs/performance.md). Iterative refinement holds it to the tolerance.
-  Eigen::VectorXd pc = system_->ldlt.solve(rhs);
-  const double rhs_norm = std::max(rhs.norm(), 1e-300);
-  auto residual_of = [&](const Eigen::VectorXd& x) {
-    const Eigen::VectorXd ax = system_->matrix.selfadjointView<Eigen::Lower>() * x;
-    return Eigen::VectorXd(rhs - ax);
-  };
-  Eigen::VectorXd r = residual_of(pc);
-  double residual = r.norm() / rhs_norm;
-  int solves = 1;
-  while (residual > settings_.tolerance && solves < 4) {
-    pc += system_->ldlt.solve(r);
-    r = residual_of(pc);
-    residual = r.norm() / rhs_norm;
-    ++solves;
-  }
+  Eigen::VectorXd& pc = pc_;
+  const PressureSolveReport solved = pressure_->solve(rhs, settings_.tolerance, pc);
 
   GasStepReport rep;
-  rep.iterations = solves;
-  rep.solver_residual = residual;
-  Field2D pcor(nx, ny, 0.0);
+  rep.iterations = solved.preconditioner_solves;
+  rep.solver_residual = solved.relative_residual;
+  Field2D& pcor = pcor_;
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) pcor(i, j) = pc[id(i, j)];
   // Ghosts of p': periodic wrap, minus the cell on an outflow face, else zero gradient.
@@ -399,13 +352,17 @@ GasStepReport GasSolver::step(double dt, Vec2 g) {
   rho_old_ = rho_;
   eps_old_ = eps_;
   apply_scalar_boundaries(eps_next_, false);
-  Field2D us = u_, vs = v_;
+  // Scratch fields kept between steps: an allocation per step costs more than the copy.
+  Field2D& us = u_star_;
+  Field2D& vs = v_star_;
+  us = u_;
+  vs = v_;
   apply_velocity_boundaries(u_, v_);
   predict_momentum(dt, g, us, vs);
   apply_velocity_boundaries(us, vs);
   GasStepReport rep = correct_pressure(dt, us, vs);
-  u_ = us;
-  v_ = vs;
+  std::swap(u_, u_star_);
+  std::swap(v_, v_star_);
   eps_ = eps_next_;
   const double c = gas_.compressibility();
   for (int j = 0; j < grid_.ny; ++j)
@@ -452,6 +409,7 @@ void GasSolver::save(ByteWriter& w) const {
   w.put<std::int32_t>(grid_.ny);
   for (const Field2D* f : {&p_, &rho_, &eps_, &eps_next_, &rho_old_, &eps_old_, &u_, &v_, &src_u_, &src_v_})
     w.put_vector(f->values());
+  pressure_->save(w);
 }
 
 void GasSolver::restore(ByteReader& r) {
@@ -464,8 +422,7 @@ void GasSolver::restore(ByteReader& r) {
     if (values.size() != f->values().size()) r.fail("a gas field", "its size differs from the grid's");
     f->values() = std::move(values);
   }
-  // The pressure operator is rebuilt from the restored void fraction on the next step.
-  system_.reset();
+  pressure_->restore(r);
 }
 
 }  // namespace riser

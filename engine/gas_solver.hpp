@@ -10,11 +10,15 @@
 #include <cstdint>
 #include <memory>
 
+#include <Eigen/Core>
+
 #include "engine/checkpoint_io.hpp"
 #include "engine/field2d.hpp"
 #include "engine/vec2.hpp"
 
 namespace riser {
+
+class PressureCorrection;
 
 // Air at 293 K and 1.2 bar by default (MODEL.md 5).
 struct GasProperties {
@@ -54,7 +58,7 @@ struct GasSolverSettings {
 };
 
 struct GasStepReport {
-  int iterations = 0;            // solves of the pressure correction (1 + refinements)
+  int iterations = 0;            // triangular solve pairs of the pressure correction
   double solver_residual = 0.0;  // its relative residual
   double continuity_residual = 0.0;  // max |discrete continuity| / (rho / dt), after the step
 };
@@ -103,6 +107,9 @@ class GasSolver {
   void save(ByteWriter& w) const;
   void restore(ByteReader& r);
 
+  // The pressure solver's work so far.
+  const PressureCorrection& pressure_correction() const { return *pressure_; }
+
   // The largest dt for which the explicit convection and diffusion are stable.
   double stable_dt() const;
 
@@ -115,17 +122,16 @@ class GasSolver {
   bool periodic_x() const { return grid_.sides[0].kind == GasBoundaryKind::periodic; }
   bool periodic_y() const { return grid_.sides[2].kind == GasBoundaryKind::periodic; }
 
-  // The pressure-correction operator and its preconditioner, kept while the void fraction
-  // and dt stay the same (a gas without particles factorises once).
-  struct PressureSystem;
-  std::unique_ptr<PressureSystem> system_;
-
   GasGridSpec grid_;
   GasProperties gas_;
   GasSolverSettings settings_;
   double dx_, dy_;
   Field2D p_, rho_, eps_, eps_next_, rho_old_, eps_old_;
   Field2D u_, v_, src_u_, src_v_;
+  Field2D u_star_, v_star_, pcor_;  // scratch of step(): predicted velocities, p'
+  Eigen::VectorXd rhs_, pc_;    // scratch of correct_pressure()
+  // The pressure-correction operator and the factorisation that preconditions it.
+  std::unique_ptr<PressureCorrection> pressure_;
 };
 
 }  // namespace riser

@@ -1,5 +1,7 @@
 #include "engine/run_recorder.hpp"
 
+#include "engine/pressure_correction.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -359,7 +361,12 @@ void RunRecorder::finish(const Simulation& sim, double wall_time_s) {
     j["gas"] = {{"cells", {gas->grid().nx, gas->grid().ny}},
                 {"mass_per_depth_kg_m", gas->mass_per_depth()},
                 {"last_solver_residual", sim.last_gas_report().solver_residual},
-                {"last_continuity_residual", sim.last_gas_report().continuity_residual}};
+                {"last_continuity_residual", sim.last_gas_report().continuity_residual},
+                // This process's work in the pressure correction (a resumed run counts from
+                // the resume).
+                {"pressure_solves", gas->pressure_correction().solves()},
+                {"pressure_factorisations", gas->pressure_correction().factorisations()},
+                {"pressure_triangular_solves", gas->pressure_correction().preconditioner_solves()}};
   }
   write_file_atomically(dir_ / "summary.json", j.dump(2) + "\n");
 }

@@ -54,6 +54,7 @@ struct OutputSpec {
 struct EngineSpec {
   double cell_size_m = 0.0;               // 0 = automatic
   std::uint64_t max_events_per_step = 0;  // 0 = automatic
+  int threads = 0;                        // 0 = automatic; results do not depend on it
 };
 
 // The gas phase (MODEL.md 5). Without it particles move through vacuum, as in issue 2.

@@ -1,6 +1,7 @@
 #include "engine/scene_loader.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <fstream>
 #include <optional>
@@ -115,7 +116,8 @@ class TableReader {
   }
 
   std::optional<std::int64_t> integer(std::string_view key, std::optional<std::int64_t> def,
-                                      std::int64_t lo) {
+                                      std::int64_t lo,
+                                      std::int64_t hi = std::numeric_limits<std::int64_t>::max()) {
     const toml::node* n = node(key);
     if (!n) {
       if (!def) missing(key);
@@ -129,6 +131,10 @@ class TableReader {
     const std::int64_t v = *n->value<std::int64_t>();
     if (v < lo) {
       problems_.add(n->source(), full(key), fmt::format("{} must be >= {}", v, lo));
+      return def;
+    }
+    if (v > hi) {
+      problems_.add(n->source(), full(key), fmt::format("{} must be <= {}", v, hi));
       return def;
     }
     return v;
@@ -629,6 +635,7 @@ Scene build_scene(toml::table& root, const std::string& source_name,
     s.engine.cell_size_m = *r.real("cell_size", 0.0, kNonNegative);
     s.engine.max_events_per_step =
         static_cast<std::uint64_t>(*r.integer("max_events_per_step", 0, 0));
+    s.engine.threads = static_cast<int>(*r.integer("threads", 0, 0, 256));
     if (s.engine.cell_size_m > 0.0 && s.engine.cell_size_m < s.particles.diameter_m)
       problems.add(t->get("cell_size")->source(), "engine.cell_size",
                    fmt::format("{:g} m is smaller than particles.diameter = {:g} m",

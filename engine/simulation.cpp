@@ -97,6 +97,9 @@ Simulation::Simulation(const Scene& scene, ParticleArrays initial)
     feed_rng_ = Random(scene_.seed ^ 0x9e3779b97f4a7c15ULL);
   }
   for (std::uint64_t pid : particles_.id) next_id_ = std::max(next_id_, pid + 1);
+  // Only the gas coupling's particle loops are shared among threads so far.
+  const int threads = scene_.engine.threads > 0 ? scene_.engine.threads : WorkerPool::automatic_threads();
+  pool_ = std::make_unique<WorkerPool>(scene_.gas.enabled ? threads : 1);
   build_stages();
 }
 
@@ -253,37 +256,45 @@ void Simulation::apply_gas_forces() {
   const int nx = gas.grid().nx, ny = gas.grid().ny;
   const double dt = scene_.dt_s;
   const ForceSpec& forces = scene_.forces;
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
-    const double x = particles_.x[i], y = particles_.y[i];
-    const int ci = std::clamp(static_cast<int>(std::floor(x / gas.dx())), 0, nx - 1);
-    const int cj = std::clamp(static_cast<int>(std::floor(y / gas.dy())), 0, ny - 1);
-    const double d = 2.0 * particles_.radius[i], e = eps(ci, cj);
-    const Vec2 slip = interpolate_gas_velocity(gas, x, y) - Vec2{particles_.vx[i], particles_.vy[i]};
-    Vec2 f = scene_.forces.drag ? drag_force(slip, e, d, state) : Vec2{};
-    if (forces.needs_gradients()) {
-      // Gradients only when a lift force or the torque is on (issue 3: skip what is unused).
-      const GasGradients grad = gas_gradients(gas, x, y);
-      // Eq. 7: omega_r = omega - (1/2) curl u.
-      const double omega_r = particles_.omega[i] - 0.5 * grad.vorticity;
-      if (forces.shear_lift) f += shear_lift_force(slip, grad.dvdx, e, d, state);
-      if (forces.magnus_lift) f += magnus_force(slip, omega_r, e, d, state);
-      if (forces.fluid_torque)
-        particles_.omega[i] += dt * fluid_torque(omega_r, d, state) / particles_.inertia[i];
+  gas_weights_.resize(particles_.size());
+  // Each particle's force depends on its own state and the gas alone: the loop is shared
+  // among the threads, each writing only its own particles.
+  pool_->for_each_chunk(particles_.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const double x = particles_.x[i], y = particles_.y[i];
+      const int ci = std::clamp(static_cast<int>(std::floor(x / gas.dx())), 0, nx - 1);
+      const int cj = std::clamp(static_cast<int>(std::floor(y / gas.dy())), 0, ny - 1);
+      const double d = 2.0 * particles_.radius[i], e = eps(ci, cj);
+      const GasNodeWeights w = gas_node_weights(gas.grid(), x, y);
+      const Vec2 slip = interpolate_gas_velocity(gas, w) - Vec2{particles_.vx[i], particles_.vy[i]};
+      Vec2 f = forces.drag ? drag_force(slip, e, d, state) : Vec2{};
+      if (forces.needs_gradients()) {
+        // Gradients only when a lift force or the torque is on (issue 3: skip what is unused).
+        const GasGradients grad = gas_gradients(gas, w);
+        // Eq. 7: omega_r = omega - (1/2) curl u.
+        const double omega_r = particles_.omega[i] - 0.5 * grad.vorticity;
+        if (forces.shear_lift) f += shear_lift_force(slip, grad.dvdx, e, d, state);
+        if (forces.magnus_lift) f += magnus_force(slip, omega_r, e, d, state);
+        if (forces.fluid_torque)
+          particles_.omega[i] += dt * fluid_torque(omega_r, d, state) / particles_.inertia[i];
+      }
+      particles_.vx[i] += dt * f.x / particles_.mass[i];
+      particles_.vy[i] += dt * f.y / particles_.mass[i];
+      gas_force_[i] = f;
+      gas_weights_[i] = w;
     }
-    particles_.vx[i] += dt * f.x / particles_.mass[i];
-    particles_.vy[i] += dt * f.y / particles_.mass[i];
-    gas_force_[i] = f;
-  }
+  });
 }
 
 void Simulation::return_gas_sources() {
   // MODEL.md 6: each particle's reaction on the nodes it was interpolated from, with the
-  // same weights (positions have not moved since gas_forces).
+  // same weights (positions have not moved since gas_forces). Summed in particle order on
+  // one thread, so the sources do not depend on the number of threads.
   GasSolver& gas = *gas_;
   gas.source_x().fill(0.0);
   gas.source_y().fill(0.0);
   for (std::size_t i = 0; i < particles_.size(); ++i)
-    add_reaction(gas, particles_.x[i], particles_.y[i], gas_force_[i], 2.0 * particles_.radius[i]);
+    add_reaction(gas, gas_weights_[i], gas_force_[i], 2.0 * particles_.radius[i]);
 }
 
 void Simulation::remove_outflow() {

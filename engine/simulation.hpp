@@ -7,12 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "engine/coupling.hpp"
 #include "engine/event_driver.hpp"
 #include "engine/gas_solver.hpp"
 #include "engine/particles.hpp"
 #include "engine/random.hpp"
 #include "engine/scene.hpp"
 #include "engine/stage_profile.hpp"
+#include "engine/worker_pool.hpp"
 
 namespace riser {
 
@@ -116,6 +118,8 @@ class Simulation {
   std::unique_ptr<GasSolver> gas_;
   GasStepReport gas_report_;
   std::vector<Vec2> gas_force_;  // per slot, from gas_forces to gas_sources in one step
+  std::vector<GasNodeWeights> gas_weights_;  // per slot, likewise
+  std::unique_ptr<WorkerPool> pool_;
 };
 
 }  // namespace riser

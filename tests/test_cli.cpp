@@ -285,10 +285,11 @@ TEST(Cli, BadCheckpointsAreRefusedWithExit2) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("checksum"), std::string::npos) << r.output;
   std::string other = good;
-  other[8] = 2;  // format version 2
+  const int future = static_cast<unsigned char>(good[8]) + 1;  // the format version, plus one
+  other[8] = static_cast<char>(future);
   r = attempt(other);
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("version 2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("version " + std::to_string(future)), std::string::npos) << r.output;
   r = riser("run --resume " + (dir / "checkpoint.rck").string() + " --set collision.e=0.5");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--set"), std::string::npos) << r.output;

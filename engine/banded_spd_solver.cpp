@@ -1,0 +1,96 @@
+#include "engine/banded_spd_solver.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <stdexcept>
+
+#include <Eigen/Core>
+
+// LAPACK's Fortran interface (liblapack-dev); the trailing size_t is the hidden length of
+// the character argument that gfortran passes.
+extern "C" {
+void dpbtrf_(const char* uplo, const int* n, const int* kd, double* ab, const int* ldab, int* info,
+             std::size_t uplo_len);
+}
+
+namespace riser {
+
+BandedSpdSolver::BandedSpdSolver(int n, int half_bandwidth)
+    : n_(n), kd_(std::max(0, std::min(half_bandwidth, n - 1))) {
+  if (n <= 0) throw std::invalid_argument("BandedSpdSolver: the size must be positive");
+  a_.assign(static_cast<std::size_t>(n_) * (kd_ + 1), 0.0);
+}
+
+void BandedSpdSolver::clear() { std::fill(a_.begin(), a_.end(), 0.0); }
+
+bool BandedSpdSolver::factorize() {
+  factor_ = a_;
+  const int ldab = kd_ + 1;
+  int info = 0;
+  dpbtrf_("L", &n_, &kd_, factor_.data(), &ldab, &info, 1);
+  if (info != 0) return false;
+  // Reciprocals of the diagonal: a division's latency would otherwise sit on the critical
+  // path of every column of the triangular solves.
+  inv_diag_.resize(n_);
+  for (int j = 0; j < n_; ++j) inv_diag_[j] = 1.0 / factor_[static_cast<std::size_t>(j) * ldab];
+  return true;
+}
+
+namespace {
+
+// L y = b, then L^T x = y, on the band factor dpbtrf leaves (column j holds L(j..j+kd, j)).
+// Written out rather than calling dpbtrs: at kd = 16 the reference BLAS's dtbsv is bound by
+// the latency of a division per column and by loop bookkeeping, while these contiguous
+// columns vectorise and multiply by reciprocals (measured: docs/performance.md). K > 0
+// fixes the half-bandwidth at compile time for the columns whose whole band lies inside
+// the matrix; K = 0 handles any.
+template <int K>
+void band_triangular_solves(const double* factor, const double* inv_diag, int n, int kd, double* x) {
+  using Column = Eigen::Matrix<double, (K > 0 ? K : 1), 1>;
+  using Dynamic = Eigen::Map<const Eigen::VectorXd>;
+  const int ld = kd + 1;
+  for (int j = 0; j < n; ++j) {
+    const double* col = factor + static_cast<std::size_t>(j) * ld;
+    x[j] *= inv_diag[j];
+    const int len = std::min(kd, n - 1 - j);
+    if (K > 0 && len == K)
+      Eigen::Map<Column>(x + j + 1) -= x[j] * Eigen::Map<const Column>(col + 1);
+    else
+      Eigen::Map<Eigen::VectorXd>(x + j + 1, len) -= x[j] * Dynamic(col + 1, len);
+  }
+  for (int j = n - 1; j >= 0; --j) {
+    const double* col = factor + static_cast<std::size_t>(j) * ld;
+    const int len = std::min(kd, n - 1 - j);
+    const double sum = K > 0 && len == K ? Eigen::Map<const Column>(col + 1).dot(Eigen::Map<const Column>(x + j + 1))
+                                         : Dynamic(col + 1, len).dot(Dynamic(x + j + 1, len));
+    x[j] = (x[j] - sum) * inv_diag[j];
+  }
+}
+
+}  // namespace
+
+void BandedSpdSolver::solve_in_place(std::span<double> b) const {
+  // The riser's grids are 8, 16 or 32 cells across.
+  switch (kd_) {
+    case 8: band_triangular_solves<8>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
+    case 16: band_triangular_solves<16>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
+    case 32: band_triangular_solves<32>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
+    default: band_triangular_solves<0>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
+  }
+}
+
+void BandedSpdSolver::multiply(std::span<const double> x, std::span<double> y) const {
+  std::fill(y.begin(), y.end(), 0.0);
+  for (int j = 0; j < n_; ++j) {
+    const double* col = &a_[index(j, j)];
+    y[j] += col[0] * x[j];
+    const int last = std::min(n_ - 1, j + kd_);
+    for (int i = j + 1; i <= last; ++i) {
+      const double aij = col[i - j];
+      y[i] += aij * x[j];
+      y[j] += aij * x[i];
+    }
+  }
+}
+
+}  // namespace riser

@@ -1,0 +1,230 @@
+#include "engine/pressure_correction.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include "engine/banded_spd_solver.hpp"
+
+namespace riser {
+namespace {
+
+// Beyond this many preconditioned iterations the factor is renewed for the next step; if
+// even kMaxStaleIterations do not reach the tolerance it is renewed at once.
+constexpr int kRefactoriseAfter = 5;
+constexpr int kMaxStaleIterations = 8;
+
+}  // namespace
+
+// Without a periodic wrap in y the operator is banded with half-bandwidth nx and LAPACK's
+// band Cholesky factorises it; with one, the first and last rows couple and Eigen's sparse
+// LDL^T does (natural ordering: a fill-reducing permutation would only cost time here).
+struct PressureCorrection::Factor {
+  bool banded = true;
+  BandedSpdSolver band;
+  Eigen::SparseMatrix<double> matrix;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt;
+
+  void apply_inverse(Eigen::VectorXd& x) const {
+    if (banded) band.solve_in_place({x.data(), static_cast<std::size_t>(x.size())});
+    else x = ldlt.solve(x);
+  }
+};
+
+PressureCorrection::PressureCorrection(int nx, int ny, bool periodic_x, bool periodic_y)
+    : nx_(nx), ny_(ny), n_(nx * ny), periodic_x_(periodic_x), periodic_y_(periodic_y),
+      diag_(n_, 0.0), west_(n_, 0.0), south_(n_, 0.0) {}
+
+PressureCorrection::~PressureCorrection() = default;
+PressureCorrection::PressureCorrection(PressureCorrection&&) noexcept = default;
+PressureCorrection& PressureCorrection::operator=(PressureCorrection&&) noexcept = default;
+
+void PressureCorrection::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
+  y.resize(n_);
+  for (int j = 0; j < ny_; ++j) {
+    const int row0 = j * nx_;
+    const int jn = j + 1 < ny_ ? j + 1 : 0, js = j > 0 ? j - 1 : ny_ - 1;
+    const double* xs = x.data() + js * nx_;
+    const double* xn = x.data() + jn * nx_;
+    const double* south_n = south_.data() + jn * nx_;
+    for (int i = 0; i < nx_; ++i) {
+      const int r = row0 + i;
+      const int iw = i > 0 ? i - 1 : nx_ - 1, ie = i + 1 < nx_ ? i + 1 : 0;
+      // Boundary couplings are zero in the stencil, so the wrapped indices only matter
+      // where the grid is periodic.
+      y[r] = diag_[r] * x[r] - west_[r] * x[row0 + iw] - west_[row0 + ie] * x[row0 + ie] - south_[r] * xs[i] -
+             south_n[i] * xn[i];
+    }
+  }
+}
+
+void PressureCorrection::factorise() {
+  if (!factor_) {
+    factor_ = std::make_unique<Factor>();
+    factor_->banded = !periodic_y_;
+    if (factor_->banded) factor_->band = BandedSpdSolver(n_, nx_);
+  }
+  Factor& f = *factor_;
+  // Each face once: (row, its west neighbour) and (row, its south neighbour), stored in
+  // the lower triangle.
+  auto for_each_entry = [&](auto&& add) {
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i) {
+        const int r = j * nx_ + i;
+        add(r, r, diag_[r]);
+        if (west_[r] != 0.0) {
+          const int c = j * nx_ + (i > 0 ? i - 1 : nx_ - 1);
+          add(std::max(r, c), std::min(r, c), -west_[r]);
+        }
+        if (south_[r] != 0.0) {
+          const int c = (j > 0 ? j - 1 : ny_ - 1) * nx_ + i;
+          add(std::max(r, c), std::min(r, c), -south_[r]);
+        }
+      }
+  };
+  if (f.banded) {
+    f.band.clear();
+    for_each_entry([&](int r, int c, double v) { f.band.add_lower(r, c, v); });
+    if (!f.band.factorize()) throw std::runtime_error("gas: the pressure-correction operator is not positive definite");
+  } else {
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(3 * static_cast<std::size_t>(n_));
+    for_each_entry([&](int r, int c, double v) { entries.emplace_back(r, c, v); });
+    const bool first = f.matrix.rows() == 0;
+    f.matrix.resize(n_, n_);
+    f.matrix.setFromTriplets(entries.begin(), entries.end());
+    if (first) f.ldlt.analyzePattern(f.matrix);  // the pattern never changes
+    f.ldlt.factorize(f.matrix);
+    if (f.ldlt.info() != Eigen::Success)
+      throw std::runtime_error("gas: the pressure-correction operator is not positive definite");
+  }
+  factor_diag_ = diag_;
+  factor_west_ = west_;
+  factor_south_ = south_;
+  refactorise_next_ = false;
+  ++factorisations_;
+}
+
+PressureSolveReport PressureCorrection::solve_direct(const Eigen::VectorXd& b, double tolerance,
+                                                     Eigen::VectorXd& x) {
+  // The factor of this very operator: one solve, then iterative refinement to the tolerance.
+  PressureSolveReport rep;
+  rep.refactorised = true;
+  const double b_norm = std::max(b.norm(), 1e-300);
+  x = b;
+  factor_->apply_inverse(x);
+  Eigen::VectorXd &ax = ap_, &r = r_;
+  multiply(x, ax);
+  r = b - ax;
+  rep.preconditioner_solves = 1;
+  rep.relative_residual = r.norm() / b_norm;
+  while (rep.relative_residual > tolerance && rep.preconditioner_solves < 4) {
+    factor_->apply_inverse(r);
+    x += r;
+    multiply(x, ax);
+    r = b - ax;
+    rep.relative_residual = r.norm() / b_norm;
+    ++rep.preconditioner_solves;
+  }
+  return rep;
+}
+
+PressureSolveReport PressureCorrection::solve(const Eigen::VectorXd& b, double tolerance, Eigen::VectorXd& x) {
+  const PressureSolveReport rep = solve_counted(b, tolerance, x);
+  ++calls_;
+  solves_ += static_cast<std::uint64_t>(rep.preconditioner_solves);
+  return rep;
+}
+
+PressureSolveReport PressureCorrection::solve_counted(const Eigen::VectorXd& b, double tolerance,
+                                                      Eigen::VectorXd& x) {
+  const bool same_operator = factor_ && diag_ == factor_diag_ && west_ == factor_west_ && south_ == factor_south_;
+  if (!factor_ || refactorise_next_) {
+    factorise();
+    return solve_direct(b, tolerance, x);
+  }
+  if (same_operator) return solve_direct(b, tolerance, x);
+
+  // Conjugate gradients preconditioned with the factor of an earlier operator.
+  PressureSolveReport rep;
+  const double b_norm = std::max(b.norm(), 1e-300);
+  x.setZero(n_);
+  Eigen::VectorXd &r = r_, &z = z_, &ap = ap_, &p = p_;
+  r = b;
+  z = b;
+  factor_->apply_inverse(z);
+  rep.preconditioner_solves = 1;
+  p = z;
+  double rz = r.dot(z);
+  for (int it = 1;; ++it) {
+    multiply(p, ap);
+    const double pap = p.dot(ap);
+    if (!(pap > 0.0)) break;
+    const double alpha = rz / pap;
+    x += alpha * p;
+    r -= alpha * ap;
+    rep.relative_residual = r.norm() / b_norm;
+    if (rep.relative_residual <= tolerance) {
+      if (it >= kRefactoriseAfter) refactorise_next_ = true;
+      return rep;
+    }
+    if (it == kMaxStaleIterations) break;
+    z = r;
+    factor_->apply_inverse(z);
+    ++rep.preconditioner_solves;
+    const double rz_next = r.dot(z);
+    p = z + (rz_next / rz) * p;
+    rz = rz_next;
+  }
+  // The old factor is too far from this operator: renew it now.
+  factorise();
+  const int stale = rep.preconditioner_solves;
+  rep = solve_direct(b, tolerance, x);
+  rep.preconditioner_solves += stale;
+  return rep;
+}
+
+void PressureCorrection::save(ByteWriter& w) const {
+  w.tag("pressure correction");
+  w.put<std::uint8_t>(factor_ ? 1 : 0);
+  w.put<std::uint8_t>(refactorise_next_ ? 1 : 0);
+  if (factor_) {
+    w.put_vector(factor_diag_);
+    w.put_vector(factor_west_);
+    w.put_vector(factor_south_);
+  }
+}
+
+void PressureCorrection::restore(ByteReader& r) {
+  r.expect_tag("pressure correction");
+  const bool has_factor = r.get<std::uint8_t>("the pressure factor flag") != 0;
+  const bool refactorise_next = r.get<std::uint8_t>("the pressure factor flag") != 0;
+  factor_.reset();
+  factor_diag_.clear();
+  if (!has_factor) return;
+  std::vector<double> d = r.get_vector<double>("the pressure stencil");
+  std::vector<double> w = r.get_vector<double>("the pressure stencil");
+  std::vector<double> s = r.get_vector<double>("the pressure stencil");
+  if (d.size() != diag_.size() || w.size() != diag_.size() || s.size() != diag_.size())
+    r.fail("the pressure stencil", "its size differs from the grid's");
+  for (double v : d)
+    if (!(v > 0.0)) r.fail("the pressure stencil", "a diagonal that is not positive");
+  // Refactorising the saved stencil reproduces the factor bit for bit.
+  const std::vector<double> current_d = diag_, current_w = west_, current_s = south_;
+  diag_ = std::move(d);
+  west_ = std::move(w);
+  south_ = std::move(s);
+  try {
+    factorise();
+  } catch (const std::runtime_error&) {
+    r.fail("the pressure stencil", "it is not positive definite");
+  }
+  diag_ = current_d;
+  west_ = current_w;
+  south_ = current_s;
+  refactorise_next_ = refactorise_next;
+}
+
+}  // namespace riser

@@ -1,0 +1,72 @@
+#include "engine/worker_pool.hpp"
+
+#include <algorithm>
+
+namespace riser {
+
+WorkerPool::WorkerPool(int threads, std::chrono::microseconds spin_wait) : spin_wait_(spin_wait) {
+  for (int k = 1; k < std::max(threads, 1); ++k) workers_.emplace_back([this, k] { work(k); });
+}
+
+WorkerPool::~WorkerPool() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  for (auto& w : workers_) w.join();
+}
+
+int WorkerPool::automatic_threads() {
+  // Beyond a handful of threads the riser's per-step loops are too short to share.
+  return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+}
+
+void WorkerPool::for_each_chunk(std::size_t n, const Chunk& body, std::size_t min_parallel) {
+  const std::size_t parts = workers_.size() + 1;
+  if (workers_.empty() || n < std::max<std::size_t>(min_parallel, parts)) {
+    if (n > 0) body(0, n);
+    return;
+  }
+  body_ = &body;
+  n_ = n;
+  pending_.store(static_cast<int>(workers_.size()));
+  generation_.fetch_add(1);
+  // A worker that went to sleep counted itself under the mutex before it last looked at
+  // generation_, so either it sees the new generation or it is counted here.
+  if (sleepers_.load() > 0) {
+    std::lock_guard lock(mutex_);
+    wake_.notify_all();
+  }
+  body(0, n / parts);
+  while (pending_.load() != 0) std::this_thread::yield();
+}
+
+bool WorkerPool::wait_for_work(std::uint64_t seen) {
+  const auto deadline = std::chrono::steady_clock::now() + spin_wait_;
+  for (int k = 0;; ++k) {
+    if (stopping_.load()) return false;
+    if (generation_.load() != seen) return true;
+    if ((k & 63) == 63 && std::chrono::steady_clock::now() > deadline) break;
+    std::this_thread::yield();
+  }
+  std::unique_lock lock(mutex_);
+  sleepers_.fetch_add(1);
+  wake_.wait(lock, [&] { return stopping_.load() || generation_.load() != seen; });
+  sleepers_.fetch_sub(1);
+  return !stopping_.load();
+}
+
+void WorkerPool::work(int index) {
+  std::uint64_t seen = 0;
+  const std::size_t parts = workers_.size() + 1;
+  while (wait_for_work(seen)) {
+    seen = generation_.load();
+    const std::size_t n = n_;
+    const std::size_t begin = n * index / parts, end = n * (index + 1) / parts;
+    if (end > begin) (*body_)(begin, end);
+    pending_.fetch_sub(1);
+  }
+}
+
+}  // namespace riser

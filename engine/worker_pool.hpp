@@ -1,0 +1,58 @@
+#pragma once
+// A fixed set of threads that split a loop over [0, n) into contiguous chunks, one per
+// thread, the caller taking the first. Loops run through it write only their own indices
+// (or their own slots of a buffer reduced afterwards in index order), so results are the
+// same bit for bit whatever the number of threads.
+//
+// A step of the riser shares several loops of a fraction of a millisecond each. Waking a
+// sleeping thread costs about 30 us on this machine's virtual cores (BM_WorkerPoolRoundTrip),
+// so an idle worker first waits spinning, yielding its core to any other runnable thread,
+// for up to spin_wait, and only then sleeps.
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace riser {
+
+class WorkerPool {
+ public:
+  using Chunk = std::function<void(std::size_t begin, std::size_t end)>;
+
+  // threads counts the caller; 1 runs every loop on the caller alone.
+  explicit WorkerPool(int threads, std::chrono::microseconds spin_wait = std::chrono::microseconds(3000));
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  int threads() const { return static_cast<int>(workers_.size()) + 1; }
+
+  // Runs body over [0, n) and returns when every chunk is done. Loops shorter than
+  // min_parallel run on the caller: handing them over costs more than they do.
+  void for_each_chunk(std::size_t n, const Chunk& body, std::size_t min_parallel = 1024);
+
+  // The number of threads "auto" means on this machine.
+  static int automatic_threads();
+
+ private:
+  void work(int index);
+  bool wait_for_work(std::uint64_t seen);
+
+  std::vector<std::thread> workers_;
+  std::chrono::microseconds spin_wait_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  const Chunk* body_ = nullptr;  // published by the release increment of generation_
+  std::size_t n_ = 0;
+  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<int> pending_{0};
+  std::atomic<int> sleepers_{0};
+  std::atomic<bool> stopping_{false};
+};
+
+}  // namespace riser
