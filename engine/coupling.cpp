@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace riser {
 namespace {
@@ -113,30 +114,92 @@ void add_reaction(GasSolver& gas, double x, double y, Vec2 f, double depth) {
   add_reaction(gas, gas_node_weights(gas.grid(), x, y), f, depth);
 }
 
-void compute_void_fraction(const ParticleArrays& p, PorosityModel model, GasSolver& gas) {
+namespace {
+
+// One particle's share of the solid area: up to four cells (a disk no wider than a cell
+// touches at most a 2 x 2 block), or none when it must be done the general way.
+struct AreaShare {
+  std::array<int, 4> cell{};
+  std::array<double, 4> area{};
+  int count = 0;
+  bool general = false;
+};
+
+// The cells a disk overlaps, [i0, i1] x [j0, j1] (i may leave the grid; j is clamped).
+struct CellSpan {
+  int i0, i1, j0, j1;
+};
+CellSpan cells_touched(const GasGridSpec& g, double dx, double dy, double cx, double cy, double r) {
+  return {static_cast<int>(std::floor((cx - r) / dx)), static_cast<int>(std::floor((cx + r) / dx)),
+          std::max(0, static_cast<int>(std::floor((cy - r) / dy))),
+          std::min(g.ny - 1, static_cast<int>(std::floor((cy + r) / dy)))};
+}
+
+int wrapped_column(const GasGridSpec& g, int i, bool wrap) {
+  if (wrap) return ((i % g.nx) + g.nx) % g.nx;
+  return i >= 0 && i < g.nx ? i : -1;
+}
+
+AreaShare area_share(const GasGridSpec& g, double dx, double dy, bool wrap, double cx, double cy, double r) {
+  AreaShare share;
+  const CellSpan c = cells_touched(g, dx, dy, cx, cy, r);
+  if (c.i0 == c.i1 && c.j0 == c.j1 && c.i0 >= 0 && c.i0 < g.nx && cy - r >= c.j0 * dy && cy + r < (c.j0 + 1) * dy) {
+    // Inside one cell: the whole disk, without the closed-form overlap.
+    share.cell[0] = c.j0 * g.nx + c.i0;
+    share.area[0] = std::numbers::pi * r * r;
+    share.count = 1;
+    return share;
+  }
+  if (c.i1 - c.i0 > 1 || c.j1 - c.j0 > 1) {
+    share.general = true;
+    return share;
+  }
+  for (int i = c.i0; i <= c.i1; ++i) {
+    const int ic = wrapped_column(g, i, wrap);
+    if (ic < 0) continue;
+    for (int j = c.j0; j <= c.j1; ++j) {
+      share.cell[share.count] = j * g.nx + ic;
+      share.area[share.count] = disk_rectangle_overlap(cx, cy, r, i * dx, j * dy, (i + 1) * dx, (j + 1) * dy);
+      ++share.count;
+    }
+  }
+  return share;
+}
+
+}  // namespace
+
+void compute_void_fraction(const ParticleArrays& p, PorosityModel model, GasSolver& gas, WorkerPool* pool) {
   const GasGridSpec& g = gas.grid();
   const double dx = gas.dx(), dy = gas.dy(), cell = dx * dy;
+  const bool wrap = periodic_x(g);
+  // The shares are computed in parallel (the closed-form areas are the cost), then summed
+  // in particle order on one thread, so the field does not depend on the number of threads.
+  // The caller's scratch, named through a reference: a thread_local used by name inside
+  // the lambda would be each worker's own.
+  thread_local std::vector<AreaShare> scratch;
+  std::vector<AreaShare>& shares = scratch;
+  shares.resize(p.size());
+  auto compute = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t n = begin; n < end; ++n) shares[n] = area_share(g, dx, dy, wrap, p.x[n], p.y[n], p.radius[n]);
+  };
+  if (pool) pool->for_each_chunk(p.size(), compute);
+  else compute(0, p.size());
+
   // The solid area is summed in the void-fraction field itself, then converted in place.
   Field2D& solid = gas.void_fraction_next();
   solid.fill(0.0);
-  const bool wrap = periodic_x(g);
   for (std::size_t n = 0; n < p.size(); ++n) {
-    const double r = p.radius[n], cx = p.x[n], cy = p.y[n];
-    const int i0 = static_cast<int>(std::floor((cx - r) / dx)), i1 = static_cast<int>(std::floor((cx + r) / dx));
-    const int j0 = std::max(0, static_cast<int>(std::floor((cy - r) / dy)));
-    const int j1 = std::min(g.ny - 1, static_cast<int>(std::floor((cy + r) / dy)));
-    if (i0 == i1 && j0 == j1 && i0 >= 0 && i0 < g.nx && cy - r >= j0 * dy && cy + r < (j0 + 1) * dy) {
-      solid(i0, j0) += std::numbers::pi * r * r;
+    const AreaShare& s = shares[n];
+    if (!s.general) {
+      for (int k = 0; k < s.count; ++k) solid(s.cell[k] % g.nx, s.cell[k] / g.nx) += s.area[k];
       continue;
     }
-    for (int i = i0; i <= i1; ++i) {
-      int ic = i;
-      if (wrap) {
-        ic = ((i % g.nx) + g.nx) % g.nx;
-      } else if (i < 0 || i >= g.nx) {
-        continue;
-      }
-      for (int j = j0; j <= j1; ++j)
+    const double r = p.radius[n], cx = p.x[n], cy = p.y[n];
+    const CellSpan c = cells_touched(g, dx, dy, cx, cy, r);
+    for (int i = c.i0; i <= c.i1; ++i) {
+      const int ic = wrapped_column(g, i, wrap);
+      if (ic < 0) continue;
+      for (int j = c.j0; j <= c.j1; ++j)
         solid(ic, j) += disk_rectangle_overlap(cx, cy, r, i * dx, j * dy, (i + 1) * dx, (j + 1) * dy);
     }
   }

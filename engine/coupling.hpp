@@ -10,6 +10,7 @@
 #include "engine/particles.hpp"
 #include "engine/vec2.hpp"
 #include "engine/void_fraction.hpp"
+#include "engine/worker_pool.hpp"
 
 namespace riser {
 
@@ -56,6 +57,7 @@ void add_reaction(GasSolver& gas, const GasNodeWeights& w, Vec2 force_n, double 
 // then the porosity model). Parts of particles outside the grid are ignored. A disk inside
 // one cell, most of them when cells are ten diameters wide, adds pi r^2 without the
 // closed-form overlap.
-void compute_void_fraction(const ParticleArrays& p, PorosityModel model, GasSolver& gas);
+void compute_void_fraction(const ParticleArrays& p, PorosityModel model, GasSolver& gas,
+                           WorkerPool* pool = nullptr);
 
 }  // namespace riser

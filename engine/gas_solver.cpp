@@ -1,11 +1,10 @@
 #include "engine/gas_solver.hpp"
 
-#include <algorithm>
-#include <utility>
-#include <cmath>
-#include <vector>
-
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
 
 #include "engine/pressure_correction.hpp"
 
@@ -50,7 +49,8 @@ GasSolver::GasSolver(const GasGridSpec& grid, const GasProperties& gas,
       u_star_(u_),
       v_star_(v_),
       pcor_(grid.nx, grid.ny, 0.0),
-      pressure_(std::make_unique<PressureCorrection>(grid.nx, grid.ny, periodic_x(), periodic_y())) {
+      pressure_(
+          std::make_unique<PressureCorrection>(grid.nx, grid.ny, periodic_x(), periodic_y())) {
   apply_scalar_boundaries(eps_, false);
   apply_scalar_boundaries(rho_, false);
   apply_scalar_boundaries(p_, true);
@@ -62,9 +62,11 @@ void GasSolver::initialize(Vec2 superficial) {
   eps_ = eps_next_;
   eps_old_ = eps_next_;
   for (int j = 0; j < grid_.ny; ++j)
-    for (int i = 0; i <= grid_.nx; ++i) u_(i, j) = superficial.x / (0.5 * (eps_(i - 1, j) + eps_(i, j)));
+    for (int i = 0; i <= grid_.nx; ++i)
+      u_(i, j) = superficial.x / (0.5 * (eps_(i - 1, j) + eps_(i, j)));
   for (int j = 0; j <= grid_.ny; ++j)
-    for (int i = 0; i < grid_.nx; ++i) v_(i, j) = superficial.y / (0.5 * (eps_(i, j - 1) + eps_(i, j)));
+    for (int i = 0; i < grid_.nx; ++i)
+      v_(i, j) = superficial.y / (0.5 * (eps_(i, j - 1) + eps_(i, j)));
   apply_velocity_boundaries(u_, v_);
 }
 
@@ -110,9 +112,14 @@ void GasSolver::apply_velocity_boundaries(Field2D& u, Field2D& v) const {
     }
     auto normal = [&](const GasSide& s, int face, int cell, double sign) {
       switch (s.kind) {
-        case GasBoundaryKind::inflow: u(face, j) = sign * s.velocity_m_s / eps_next_(cell, j); break;
-        case GasBoundaryKind::outflow: break;  // from the momentum equation
-        default: u(face, j) = 0.0; break;
+        case GasBoundaryKind::inflow:
+          u(face, j) = sign * s.velocity_m_s / eps_next_(cell, j);
+          break;
+        case GasBoundaryKind::outflow:
+          break;  // from the momentum equation
+        default:
+          u(face, j) = 0.0;
+          break;
       }
     };
     normal(L, 0, 0, 1.0);
@@ -129,9 +136,14 @@ void GasSolver::apply_velocity_boundaries(Field2D& u, Field2D& v) const {
     }
     auto normal = [&](const GasSide& s, int face, int cell, double sign) {
       switch (s.kind) {
-        case GasBoundaryKind::inflow: v(i, face) = sign * s.velocity_m_s / eps_next_(i, cell); break;
-        case GasBoundaryKind::outflow: break;
-        default: v(i, face) = 0.0; break;
+        case GasBoundaryKind::inflow:
+          v(i, face) = sign * s.velocity_m_s / eps_next_(i, cell);
+          break;
+        case GasBoundaryKind::outflow:
+          break;
+        default:
+          v(i, face) = 0.0;
+          break;
       }
     };
     normal(B, 0, 0, 1.0);
@@ -143,9 +155,12 @@ void GasSolver::apply_velocity_boundaries(Field2D& u, Field2D& v) const {
   // or mirror about zero (inflow).
   auto ghost = [](const GasSide& s, double inner) {
     switch (s.kind) {
-      case GasBoundaryKind::no_slip: return 2.0 * s.velocity_m_s - inner;
-      case GasBoundaryKind::inflow: return -inner;
-      default: return inner;
+      case GasBoundaryKind::no_slip:
+        return 2.0 * s.velocity_m_s - inner;
+      case GasBoundaryKind::inflow:
+        return -inner;
+      default:
+        return inner;
     }
   };
   for (int i = -1; i <= nx + 1; ++i) {
@@ -180,10 +195,16 @@ void GasSolver::predict_momentum(double dt, Vec2 g, Field2D& us, Field2D& vs) co
   auto er_corner = [&](int i, int j) {
     return 0.25 * (er(i - 1, j - 1) + er(i, j - 1) + er(i - 1, j) + er(i, j));
   };
-  auto div = [&](int i, int j) { return (u(i + 1, j) - u(i, j)) / dx_ + (v(i, j + 1) - v(i, j)) / dy_; };
+  auto div = [&](int i, int j) {
+    return (u(i + 1, j) - u(i, j)) / dx_ + (v(i, j + 1) - v(i, j)) / dy_;
+  };
   // Newtonian stress (MODEL.md 5): sigma = mu (grad u + grad u^T - 2/3 div u I).
-  auto sxx = [&](int i, int j) { return mu * (2.0 * (u(i + 1, j) - u(i, j)) / dx_ - 2.0 / 3.0 * div(i, j)); };
-  auto syy = [&](int i, int j) { return mu * (2.0 * (v(i, j + 1) - v(i, j)) / dy_ - 2.0 / 3.0 * div(i, j)); };
+  auto sxx = [&](int i, int j) {
+    return mu * (2.0 * (u(i + 1, j) - u(i, j)) / dx_ - 2.0 / 3.0 * div(i, j));
+  };
+  auto syy = [&](int i, int j) {
+    return mu * (2.0 * (v(i, j + 1) - v(i, j)) / dy_ - 2.0 / 3.0 * div(i, j));
+  };
   auto sxy = [&](int i, int j) {
     return mu * ((u(i, j) - u(i, j - 1)) / dy_ + (v(i, j) - v(i - 1, j)) / dx_);
   };
@@ -194,54 +215,70 @@ void GasSolver::predict_momentum(double dt, Vec2 g, Field2D& us, Field2D& vs) co
 
   // u faces: unknown where the side is not a prescribed-velocity boundary.
   const int i0 = periodic_x() || grid_.sides[kLeft].kind == GasBoundaryKind::outflow ? 0 : 1;
-  const int i1 = periodic_x() ? nx - 1 : (grid_.sides[kRight].kind == GasBoundaryKind::outflow ? nx : nx - 1);
-  for (int j = 0; j < ny; ++j) {
-    for (int i = i0; i <= i1; ++i) {
-      const double er_f = 0.5 * (er(i - 1, j) + er(i, j));
-      const double fe = er(i, j) * 0.5 * (u(i, j) + u(i + 1, j));
-      const double fw = er(i - 1, j) * 0.5 * (u(i - 1, j) + u(i, j));
-      const double fn = er_corner(i, j + 1) * 0.5 * (v(i - 1, j + 1) + v(i, j + 1));
-      const double fs = er_corner(i, j) * 0.5 * (v(i - 1, j) + v(i, j));
-      const double ue = pick(fe, u(i - 1, j), u(i, j), u(i + 1, j), u(std::min(i + 2, nx + 1), j));
-      const double uw = pick(fw, u(std::max(i - 2, -1), j), u(i - 1, j), u(i, j), u(i + 1, j));
-      const double un = pick(fn, u(i, std::max(j - 1, -1)), u(i, j), u(i, j + 1), u(i, std::min(j + 2, ny)));
-      const double us_ = pick(fs, u(i, std::max(j - 2, -1)), u(i, j - 1), u(i, j), u(i, j + 1));
-      const double conv = (fe * ue - fw * uw) / dx_ + (fn * un - fs * us_) / dy_;
-      const double visc = (eps_old_(i, j) * sxx(i, j) - eps_old_(i - 1, j) * sxx(i - 1, j)) / dx_ +
-                          (corner(eps_old_, i, j + 1) * sxy(i, j + 1) - corner(eps_old_, i, j) * sxy(i, j)) / dy_;
-      const double eps_f = 0.5 * (eps_next_(i - 1, j) + eps_next_(i, j));
-      const double grad_p = (p(i, j) - p(i - 1, j)) / dx_;
-      // Eq. 10: d(eps rho u)/dt = -div(eps rho u u) - eps grad p - S_p + div(eps sigma) + eps rho g.
-      const double m = er_f * u(i, j) +
-                       dt * (-conv + visc - eps_f * grad_p + er_f * g.x + src_u_(i, j));
-      const double er_next = 0.5 * (eps_next_(i - 1, j) * rho_(i - 1, j) + eps_next_(i, j) * rho_(i, j));
-      us(i, j) = m / er_next;
+  const int i1 =
+      periodic_x() ? nx - 1 : (grid_.sides[kRight].kind == GasBoundaryKind::outflow ? nx : nx - 1);
+  for_rows(ny, [&](int row_begin, int row_end) {
+    for (int j = row_begin; j < row_end; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        const double er_f = 0.5 * (er(i - 1, j) + er(i, j));
+        const double fe = er(i, j) * 0.5 * (u(i, j) + u(i + 1, j));
+        const double fw = er(i - 1, j) * 0.5 * (u(i - 1, j) + u(i, j));
+        const double fn = er_corner(i, j + 1) * 0.5 * (v(i - 1, j + 1) + v(i, j + 1));
+        const double fs = er_corner(i, j) * 0.5 * (v(i - 1, j) + v(i, j));
+        const double ue =
+            pick(fe, u(i - 1, j), u(i, j), u(i + 1, j), u(std::min(i + 2, nx + 1), j));
+        const double uw = pick(fw, u(std::max(i - 2, -1), j), u(i - 1, j), u(i, j), u(i + 1, j));
+        const double un =
+            pick(fn, u(i, std::max(j - 1, -1)), u(i, j), u(i, j + 1), u(i, std::min(j + 2, ny)));
+        const double us_ = pick(fs, u(i, std::max(j - 2, -1)), u(i, j - 1), u(i, j), u(i, j + 1));
+        const double conv = (fe * ue - fw * uw) / dx_ + (fn * un - fs * us_) / dy_;
+        const double visc =
+            (eps_old_(i, j) * sxx(i, j) - eps_old_(i - 1, j) * sxx(i - 1, j)) / dx_ +
+            (corner(eps_old_, i, j + 1) * sxy(i, j + 1) - corner(eps_old_, i, j) * sxy(i, j)) / dy_;
+        const double eps_f = 0.5 * (eps_next_(i - 1, j) + eps_next_(i, j));
+        const double grad_p = (p(i, j) - p(i - 1, j)) / dx_;
+        // Eq. 10: d(eps rho u)/dt = -div(eps rho u u) - eps grad p - S_p + div(eps sigma) + eps rho
+        // g.
+        const double m =
+            er_f * u(i, j) + dt * (-conv + visc - eps_f * grad_p + er_f * g.x + src_u_(i, j));
+        const double er_next =
+            0.5 * (eps_next_(i - 1, j) * rho_(i - 1, j) + eps_next_(i, j) * rho_(i, j));
+        us(i, j) = m / er_next;
+      }
     }
-  }
+  });
   const int j0 = periodic_y() || grid_.sides[kBottom].kind == GasBoundaryKind::outflow ? 0 : 1;
-  const int j1 = periodic_y() ? ny - 1 : (grid_.sides[kTop].kind == GasBoundaryKind::outflow ? ny : ny - 1);
-  for (int j = j0; j <= j1; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      const double er_f = 0.5 * (er(i, j - 1) + er(i, j));
-      const double fn = er(i, j) * 0.5 * (v(i, j) + v(i, j + 1));
-      const double fs = er(i, j - 1) * 0.5 * (v(i, j - 1) + v(i, j));
-      const double fe = er_corner(i + 1, j) * 0.5 * (u(i + 1, j - 1) + u(i + 1, j));
-      const double fw = er_corner(i, j) * 0.5 * (u(i, j - 1) + u(i, j));
-      const double vn = pick(fn, v(i, j - 1), v(i, j), v(i, j + 1), v(i, std::min(j + 2, ny + 1)));
-      const double vs_ = pick(fs, v(i, std::max(j - 2, -1)), v(i, j - 1), v(i, j), v(i, j + 1));
-      const double ve = pick(fe, v(std::max(i - 1, -1), j), v(i, j), v(i + 1, j), v(std::min(i + 2, nx), j));
-      const double vw = pick(fw, v(std::max(i - 2, -1), j), v(i - 1, j), v(i, j), v(i + 1, j));
-      const double conv = (fe * ve - fw * vw) / dx_ + (fn * vn - fs * vs_) / dy_;
-      const double visc = (corner(eps_old_, i + 1, j) * sxy(i + 1, j) - corner(eps_old_, i, j) * sxy(i, j)) / dx_ +
-                          (eps_old_(i, j) * syy(i, j) - eps_old_(i, j - 1) * syy(i, j - 1)) / dy_;
-      const double eps_f = 0.5 * (eps_next_(i, j - 1) + eps_next_(i, j));
-      const double grad_p = (p(i, j) - p(i, j - 1)) / dy_;
-      const double m = er_f * v(i, j) +
-                       dt * (-conv + visc - eps_f * grad_p + er_f * g.y + src_v_(i, j));
-      const double er_next = 0.5 * (eps_next_(i, j - 1) * rho_(i, j - 1) + eps_next_(i, j) * rho_(i, j));
-      vs(i, j) = m / er_next;
+  const int j1 =
+      periodic_y() ? ny - 1 : (grid_.sides[kTop].kind == GasBoundaryKind::outflow ? ny : ny - 1);
+  for_rows(j1 - j0 + 1, [&](int row_begin, int row_end) {
+    for (int j = j0 + row_begin; j < j0 + row_end; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const double er_f = 0.5 * (er(i, j - 1) + er(i, j));
+        const double fn = er(i, j) * 0.5 * (v(i, j) + v(i, j + 1));
+        const double fs = er(i, j - 1) * 0.5 * (v(i, j - 1) + v(i, j));
+        const double fe = er_corner(i + 1, j) * 0.5 * (u(i + 1, j - 1) + u(i + 1, j));
+        const double fw = er_corner(i, j) * 0.5 * (u(i, j - 1) + u(i, j));
+        const double vn =
+            pick(fn, v(i, j - 1), v(i, j), v(i, j + 1), v(i, std::min(j + 2, ny + 1)));
+        const double vs_ = pick(fs, v(i, std::max(j - 2, -1)), v(i, j - 1), v(i, j), v(i, j + 1));
+        const double ve =
+            pick(fe, v(std::max(i - 1, -1), j), v(i, j), v(i + 1, j), v(std::min(i + 2, nx), j));
+        const double vw = pick(fw, v(std::max(i - 2, -1), j), v(i - 1, j), v(i, j), v(i + 1, j));
+        const double conv = (fe * ve - fw * vw) / dx_ + (fn * vn - fs * vs_) / dy_;
+        const double visc =
+            (corner(eps_old_, i + 1, j) * sxy(i + 1, j) - corner(eps_old_, i, j) * sxy(i, j)) /
+                dx_ +
+            (eps_old_(i, j) * syy(i, j) - eps_old_(i, j - 1) * syy(i, j - 1)) / dy_;
+        const double eps_f = 0.5 * (eps_next_(i, j - 1) + eps_next_(i, j));
+        const double grad_p = (p(i, j) - p(i, j - 1)) / dy_;
+        const double m =
+            er_f * v(i, j) + dt * (-conv + visc - eps_f * grad_p + er_f * g.y + src_v_(i, j));
+        const double er_next =
+            0.5 * (eps_next_(i, j - 1) * rho_(i, j - 1) + eps_next_(i, j) * rho_(i, j));
+        vs(i, j) = m / er_next;
+      }
     }
-  }
+  });
 }
 
 GasStepReport GasSolver::correct_pressure(double dt, Field2D& us, Field2D& vs) {
@@ -264,31 +301,37 @@ GasStepReport GasSolver::correct_pressure(double dt, Field2D& us, Field2D& vs) {
   std::vector<double>& south = pressure_->south();
   Eigen::VectorXd& rhs = rhs_;
   rhs.resize(n);
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      const int row = id(i, j);
-      // Mass residual with the predicted velocities.
-      const double flux = (eps_face_x(i + 1, j) * rho_face_x(i + 1, j) * us(i + 1, j) -
-                           eps_face_x(i, j) * rho_face_x(i, j) * us(i, j)) / dx_ +
-                          (eps_face_y(i, j + 1) * rho_face_y(i, j + 1) * vs(i, j + 1) -
-                           eps_face_y(i, j) * rho_face_y(i, j) * vs(i, j)) / dy_;
-      rhs[row] = -((eps_next_(i, j) * rho_(i, j) - eps_old_(i, j) * rho_old_(i, j)) / dt + flux);
-      double d = eps_next_(i, j) * c / dt;
-      // The coefficient of a face, dt eps_f / h^2; on an outflow face p' = 0 doubles it
-      // into the diagonal.
-      auto face = [&](bool interior, bool outflow, double eps_f, double h) {
-        const double a = dt * eps_f / (h * h);
-        if (interior) d += a;
-        else if (outflow) d += 2.0 * a;
-        return interior ? a : 0.0;
-      };
-      west[row] = face(i > 0 || periodic_x(), out[kLeft], eps_face_x(i, j), dx_);
-      face(i < nx - 1 || periodic_x(), out[kRight], eps_face_x(i + 1, j), dx_);
-      south[row] = face(j > 0 || periodic_y(), out[kBottom], eps_face_y(i, j), dy_);
-      face(j < ny - 1 || periodic_y(), out[kTop], eps_face_y(i, j + 1), dy_);
-      diag[row] = d;
+  for_rows(ny, [&](int row_begin, int row_end) {
+    for (int j = row_begin; j < row_end; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const int row = id(i, j);
+        // Mass residual with the predicted velocities.
+        const double flux = (eps_face_x(i + 1, j) * rho_face_x(i + 1, j) * us(i + 1, j) -
+                             eps_face_x(i, j) * rho_face_x(i, j) * us(i, j)) /
+                                dx_ +
+                            (eps_face_y(i, j + 1) * rho_face_y(i, j + 1) * vs(i, j + 1) -
+                             eps_face_y(i, j) * rho_face_y(i, j) * vs(i, j)) /
+                                dy_;
+        rhs[row] = -((eps_next_(i, j) * rho_(i, j) - eps_old_(i, j) * rho_old_(i, j)) / dt + flux);
+        double d = eps_next_(i, j) * c / dt;
+        // The coefficient of a face, dt eps_f / h^2; on an outflow face p' = 0 doubles it
+        // into the diagonal.
+        auto face = [&](bool interior, bool outflow, double eps_f, double h) {
+          const double a = dt * eps_f / (h * h);
+          if (interior)
+            d += a;
+          else if (outflow)
+            d += 2.0 * a;
+          return interior ? a : 0.0;
+        };
+        west[row] = face(i > 0 || periodic_x(), out[kLeft], eps_face_x(i, j), dx_);
+        face(i < nx - 1 || periodic_x(), out[kRight], eps_face_x(i + 1, j), dx_);
+        south[row] = face(j > 0 || periodic_y(), out[kBottom], eps_face_y(i, j), dy_);
+        face(j < ny - 1 || periodic_y(), out[kTop], eps_face_y(i, j + 1), dy_);
+        diag[row] = d;
+      }
     }
-  }
+  });
   Eigen::VectorXd& pc = pc_;
   const PressureSolveReport solved = pressure_->solve(rhs, settings_.tolerance, pc);
 
@@ -332,20 +375,26 @@ double GasSolver::continuity_residual(double dt) const {
   // level), relative to rho/dt.
   const int nx = grid_.nx, ny = grid_.ny;
   const double c = gas_.compressibility();
-  double worst = 0.0;
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      auto rfx = [&](int a, int b) { return 0.5 * (rho_old_(a - 1, b) + rho_old_(a, b)); };
-      auto rfy = [&](int a, int b) { return 0.5 * (rho_old_(a, b - 1) + rho_old_(a, b)); };
-      auto efx = [&](int a, int b) { return 0.5 * (eps_(a - 1, b) + eps_(a, b)); };
-      auto efy = [&](int a, int b) { return 0.5 * (eps_(a, b - 1) + eps_(a, b)); };
-      const double flux = (efx(i + 1, j) * rfx(i + 1, j) * u_(i + 1, j) - efx(i, j) * rfx(i, j) * u_(i, j)) / dx_ +
-                          (efy(i, j + 1) * rfy(i, j + 1) * v_(i, j + 1) - efy(i, j) * rfy(i, j) * v_(i, j)) / dy_;
-      const double r = (eps_(i, j) * c * p_(i, j) - eps_old_(i, j) * rho_old_(i, j)) / dt + flux;
-      worst = std::max(worst, std::abs(r) / (rho_old_(i, j) / dt));
+  // Each row's worst, then the worst row: a maximum does not depend on the order.
+  row_worst_.assign(ny, 0.0);
+  for_rows(ny, [&](int row_begin, int row_end) {
+    for (int j = row_begin; j < row_end; ++j) {
+      double& worst = row_worst_[j];
+      for (int i = 0; i < nx; ++i) {
+        auto rfx = [&](int a, int b) { return 0.5 * (rho_old_(a - 1, b) + rho_old_(a, b)); };
+        auto rfy = [&](int a, int b) { return 0.5 * (rho_old_(a, b - 1) + rho_old_(a, b)); };
+        auto efx = [&](int a, int b) { return 0.5 * (eps_(a - 1, b) + eps_(a, b)); };
+        auto efy = [&](int a, int b) { return 0.5 * (eps_(a, b - 1) + eps_(a, b)); };
+        const double flux =
+            (efx(i + 1, j) * rfx(i + 1, j) * u_(i + 1, j) - efx(i, j) * rfx(i, j) * u_(i, j)) /
+                dx_ +
+            (efy(i, j + 1) * rfy(i, j + 1) * v_(i, j + 1) - efy(i, j) * rfy(i, j) * v_(i, j)) / dy_;
+        const double r = (eps_(i, j) * c * p_(i, j) - eps_old_(i, j) * rho_old_(i, j)) / dt + flux;
+        worst = std::max(worst, std::abs(r) / (rho_old_(i, j) / dt));
+      }
     }
-  }
-  return worst;
+  });
+  return *std::max_element(row_worst_.begin(), row_worst_.end());
 }
 
 GasStepReport GasSolver::step(double dt, Vec2 g) {
@@ -396,7 +445,8 @@ double GasSolver::stable_dt() const {
   // Speeds the boundaries impose count from the first step, before the flow carries them.
   for (int s = 0; s < 4; ++s) {
     const double h = s < 2 ? dx_ : dy_;
-    if (grid_.sides[s].kind == GasBoundaryKind::inflow || grid_.sides[s].kind == GasBoundaryKind::no_slip)
+    if (grid_.sides[s].kind == GasBoundaryKind::inflow ||
+        grid_.sides[s].kind == GasBoundaryKind::no_slip)
       rate = std::max(rate, std::abs(grid_.sides[s].velocity_m_s) / h);
   }
   const double nu = gas_.viscosity_pa_s / gas_.density();
@@ -407,7 +457,8 @@ void GasSolver::save(ByteWriter& w) const {
   w.tag("gas");
   w.put<std::int32_t>(grid_.nx);
   w.put<std::int32_t>(grid_.ny);
-  for (const Field2D* f : {&p_, &rho_, &eps_, &eps_next_, &rho_old_, &eps_old_, &u_, &v_, &src_u_, &src_v_})
+  for (const Field2D* f :
+       {&p_, &rho_, &eps_, &eps_next_, &rho_old_, &eps_old_, &u_, &v_, &src_u_, &src_v_})
     w.put_vector(f->values());
   pressure_->save(w);
 }
@@ -417,9 +468,11 @@ void GasSolver::restore(ByteReader& r) {
   const auto nx = r.get<std::int32_t>("the gas grid");
   const auto ny = r.get<std::int32_t>("the gas grid");
   if (nx != grid_.nx || ny != grid_.ny) r.fail("the gas grid", "it differs from the scene's");
-  for (Field2D* f : {&p_, &rho_, &eps_, &eps_next_, &rho_old_, &eps_old_, &u_, &v_, &src_u_, &src_v_}) {
+  for (Field2D* f :
+       {&p_, &rho_, &eps_, &eps_next_, &rho_old_, &eps_old_, &u_, &v_, &src_u_, &src_v_}) {
     std::vector<double> values = r.get_vector<double>("a gas field");
-    if (values.size() != f->values().size()) r.fail("a gas field", "its size differs from the grid's");
+    if (values.size() != f->values().size())
+      r.fail("a gas field", "its size differs from the grid's");
     f->values() = std::move(values);
   }
   pressure_->restore(r);

@@ -6,15 +6,18 @@
 // Grid: cell (i, j) has centre ((i + 1/2) dx, (j + 1/2) dy) and holds p, rho, eps;
 // u(i, j) lives on the vertical face x = i dx (i = 0..nx), v(i, j) on the horizontal face
 // y = j dy (j = 0..ny). Velocities are interstitial (the superficial velocity is eps u).
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "engine/checkpoint_io.hpp"
 #include "engine/field2d.hpp"
 #include "engine/vec2.hpp"
+#include "engine/worker_pool.hpp"
 
 namespace riser {
 
@@ -107,6 +110,10 @@ class GasSolver {
   void save(ByteWriter& w) const;
   void restore(ByteReader& r);
 
+  // Threads to share the row loops with (none: the caller alone). Results do not depend
+  // on it: every row is computed alone and maxima are taken over rows.
+  void set_worker_pool(WorkerPool* pool) { pool_ = pool; }
+
   // The pressure solver's work so far.
   const PressureCorrection& pressure_correction() const { return *pressure_; }
 
@@ -119,6 +126,19 @@ class GasSolver {
   void predict_momentum(double dt, Vec2 g, Field2D& u_star, Field2D& v_star) const;
   GasStepReport correct_pressure(double dt, Field2D& u_star, Field2D& v_star);
   double continuity_residual(double dt) const;
+  // Runs f(row_begin, row_end) over [0, rows), shared among the pool's threads.
+  template <class F>
+  void for_rows(int rows, F&& f) const {
+    if (!pool_) {
+      f(0, rows);
+      return;
+    }
+    pool_->for_each_chunk(
+        static_cast<std::size_t>(std::max(rows, 0)),
+        [&](std::size_t begin, std::size_t end) { f(static_cast<int>(begin), static_cast<int>(end)); },
+        kMinParallelRows);
+  }
+  static constexpr std::size_t kMinParallelRows = 64;
   bool periodic_x() const { return grid_.sides[0].kind == GasBoundaryKind::periodic; }
   bool periodic_y() const { return grid_.sides[2].kind == GasBoundaryKind::periodic; }
 
@@ -130,6 +150,8 @@ class GasSolver {
   Field2D u_, v_, src_u_, src_v_;
   Field2D u_star_, v_star_, pcor_;  // scratch of step(): predicted velocities, p'
   Eigen::VectorXd rhs_, pc_;    // scratch of correct_pressure()
+  mutable std::vector<double> row_worst_;  // scratch of continuity_residual()
+  WorkerPool* pool_ = nullptr;
   // The pressure-correction operator and the factorisation that preconditions it.
   std::unique_ptr<PressureCorrection> pressure_;
 };

@@ -97,9 +97,11 @@ Simulation::Simulation(const Scene& scene, ParticleArrays initial)
     feed_rng_ = Random(scene_.seed ^ 0x9e3779b97f4a7c15ULL);
   }
   for (std::uint64_t pid : particles_.id) next_id_ = std::max(next_id_, pid + 1);
-  // Only the gas coupling's particle loops are shared among threads so far.
+  // The gas phase and the coupling share their loops among threads; the event-driven
+  // particle stages run on one.
   const int threads = scene_.engine.threads > 0 ? scene_.engine.threads : WorkerPool::automatic_threads();
   pool_ = std::make_unique<WorkerPool>(scene_.gas.enabled ? threads : 1);
+  if (gas_) gas_->set_worker_pool(pool_.get());
   build_stages();
 }
 
@@ -209,7 +211,7 @@ void Simulation::step() {
     StageTimer timer(profile_, s.profile_slot);
     switch (s.kind) {
       case StageKind::void_fraction:
-        compute_void_fraction(particles_, scene_.forces.porosity, *gas_);
+        compute_void_fraction(particles_, scene_.forces.porosity, *gas_, pool_.get());
         break;
       case StageKind::gas_solve: gas_report_ = gas_->step(scene_.dt_s, scene_.gravity_m_s2); break;
       case StageKind::gas_forces:

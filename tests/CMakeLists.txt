@@ -16,6 +16,7 @@ add_executable(engine_tests
   test_gas_coupling.cpp
   test_gas_solver.cpp
   test_pressure_correction.cpp
+  test_threads.cpp
   test_haff.cpp
   test_particle_forces.cpp
   test_scene_loader.cpp
