@@ -22,6 +22,7 @@ add_library(riser_engine STATIC
   scene_loader.cpp
   simulation.cpp
   snapshot.cpp
+  stability.cpp
   void_fraction.cpp
   worker_pool.cpp
 )

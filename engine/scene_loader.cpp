@@ -1,5 +1,7 @@
 #include "engine/scene_loader.hpp"
 
+#include "engine/stability.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <cmath>
@@ -586,8 +588,10 @@ Scene build_scene(toml::table& root, const std::string& source_name,
     r.finish();
   }
 
+  std::optional<toml::source_region> dt_source;
   if (const toml::table* t = top.subtable("time")) {
     TableReader r(*t, "time", problems);
+    if (const toml::node* dt = t->get("dt")) dt_source = dt->source();
     s.dt_s = r.real("dt", std::nullopt, kPositive).value_or(1e-4);
     s.end_time_s = r.real("end", std::nullopt, kPositive).value_or(1.0);
     if (s.dt_s > s.end_time_s && r.has("dt") && r.has("end"))
@@ -738,6 +742,11 @@ Scene build_scene(toml::table& root, const std::string& source_name,
       if (s.statistics.enabled && h > s.domain.height)
         problems.add_plain(fmt::format("statistics.profile_heights: {:g} m is above the domain (height {:g} m)", h,
                                        s.domain.height));
+    // A dt no state of the run could be stable with (engine/stability.hpp).
+    for (const std::string& why : dt_limit_violations(s)) {
+      if (dt_source) problems.add(*dt_source, "time.dt", why);
+      else problems.add_plain("time.dt: " + why);
+    }
     if (s.output.pressure_probes && (*s.output.pressure_probes)[1] > s.domain.height)
       problems.add_plain(fmt::format("output.pressure_probes: {:g} m is above the domain (height {:g} m)",
                                      (*s.output.pressure_probes)[1], s.domain.height));

@@ -7,6 +7,7 @@
 #include "engine/coupling.hpp"
 #include "engine/particle_forces.hpp"
 #include "engine/placement.hpp"
+#include "engine/stability.hpp"
 
 namespace riser {
 
@@ -226,6 +227,9 @@ void Simulation::step() {
     }
   }
   ++steps_;
+  // Garbage must not propagate: stop at the first step that leaves a non-finite or
+  // non-physical state, and say where (engine/stability.hpp).
+  if (auto unstable = find_instability(*this)) throw StepFailure("the state went unstable " + *unstable);
 }
 
 void Simulation::run_until(double t_s) {

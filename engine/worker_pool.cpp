@@ -4,8 +4,12 @@
 
 namespace riser {
 
-WorkerPool::WorkerPool(int threads, std::chrono::microseconds spin_wait) : spin_wait_(spin_wait) {
-  for (int k = 1; k < std::max(threads, 1); ++k) workers_.emplace_back([this, k] { work(k); });
+WorkerPool::WorkerPool(int threads, std::chrono::microseconds spin_wait)
+    : parts_(static_cast<std::size_t>(std::max(threads, 1))), spin_wait_(spin_wait) {
+  // parts_ is fixed before any worker starts: a worker reading workers_.size() while the
+  // constructor still fills it would see a partial count.
+  workers_.reserve(parts_ - 1);
+  for (std::size_t k = 1; k < parts_; ++k) workers_.emplace_back([this, k] { work(k); });
 }
 
 WorkerPool::~WorkerPool() {
@@ -23,14 +27,14 @@ int WorkerPool::automatic_threads() {
 }
 
 void WorkerPool::for_each_chunk(std::size_t n, const Chunk& body, std::size_t min_parallel) {
-  const std::size_t parts = workers_.size() + 1;
-  if (workers_.empty() || n < std::max<std::size_t>(min_parallel, parts)) {
+  const std::size_t parts = parts_;
+  if (parts == 1 || n < std::max<std::size_t>(min_parallel, parts)) {
     if (n > 0) body(0, n);
     return;
   }
   body_ = &body;
   n_ = n;
-  pending_.store(static_cast<int>(workers_.size()));
+  pending_.store(static_cast<int>(parts - 1));
   generation_.fetch_add(1);
   // A worker that went to sleep counted itself under the mutex before it last looked at
   // generation_, so either it sees the new generation or it is counted here.
@@ -57,9 +61,9 @@ bool WorkerPool::wait_for_work(std::uint64_t seen) {
   return !stopping_.load();
 }
 
-void WorkerPool::work(int index) {
+void WorkerPool::work(std::size_t index) {
   std::uint64_t seen = 0;
-  const std::size_t parts = workers_.size() + 1;
+  const std::size_t parts = parts_;
   while (wait_for_work(seen)) {
     seen = generation_.load();
     const std::size_t n = n_;

@@ -30,7 +30,7 @@ class WorkerPool {
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
 
-  int threads() const { return static_cast<int>(workers_.size()) + 1; }
+  int threads() const { return static_cast<int>(parts_); }
 
   // Runs body over [0, n) and returns when every chunk is done. Loops shorter than
   // min_parallel run on the caller: handing them over costs more than they do.
@@ -40,9 +40,10 @@ class WorkerPool {
   static int automatic_threads();
 
  private:
-  void work(int index);
+  void work(std::size_t index);
   bool wait_for_work(std::uint64_t seen);
 
+  const std::size_t parts_;  // the caller and the workers
   std::vector<std::thread> workers_;
   std::chrono::microseconds spin_wait_;
   std::mutex mutex_;

@@ -16,7 +16,6 @@ add_executable(engine_tests
   test_gas_coupling.cpp
   test_gas_solver.cpp
   test_pressure_correction.cpp
-  test_threads.cpp
   test_haff.cpp
   test_particle_forces.cpp
   test_scene_loader.cpp
@@ -39,8 +38,9 @@ if(RISER_BUILD_RENDER)
 endif()
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
-# The engine/GUI handoff alone, for the ThreadSanitizer build (make test-tsan).
-add_executable(live_runner_tests test_live_runner.cpp)
+# The threaded parts alone (the engine/GUI handoff, the worker pool and the loops shared
+# among its threads), for the ThreadSanitizer build (make test-tsan).
+add_executable(live_runner_tests test_live_runner.cpp test_threads.cpp)
 target_link_libraries(live_runner_tests PRIVATE riser_engine riser_options GTest::gtest_main)
 target_compile_definitions(live_runner_tests PRIVATE RISER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 if(RISER_SANITIZE_THREAD)

@@ -212,7 +212,7 @@ TEST(SceneLoader, GasAndForcesTables) {
   EXPECT_NE(msg.find("forces.drag: expected true or false"), std::string::npos) << msg;
   msg = problems_of(std::string(kGood) + "[forces]\nshear_lift = 1\n");
   EXPECT_NE(msg.find("forces.shear_lift: expected true or false"), std::string::npos) << msg;
-  const Scene lifted = parse_scene(std::string(kGood) + "[gas]\n[forces]\nshear_lift = true\nmagnus_lift = true\n",
+  const Scene lifted = parse_scene(std::string(kGood) + "[gas]\ncells_y = 40\n[forces]\nshear_lift = true\nmagnus_lift = true\n",
                                    "scene.toml", ".");
   EXPECT_TRUE(lifted.forces.shear_lift && lifted.forces.magnus_lift && !lifted.forces.fluid_torque);
   msg = problems_of(std::string(kGood) + "[gas]\ntolerance = 0.0\n");

@@ -1,0 +1,107 @@
+#include "engine/stability.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "engine/gas_solver.hpp"
+#include "engine/particle_forces.hpp"
+#include "engine/simulation.hpp"
+
+namespace riser {
+
+std::optional<DtLimit> gas_dt_limit(const Scene& s) {
+  if (!s.gas.enabled) return std::nullopt;
+  const double dx = s.domain.width / s.gas.cells_x, dy = s.domain.height / s.gas.cells_y;
+  const double nu = s.gas.properties.viscosity_pa_s / s.gas.properties.density();
+  const double u = std::abs(s.gas.inflow_velocity_m_s);
+  const double rate = 2.0 * nu * (1.0 / (dx * dx) + 1.0 / (dy * dy)) + u * (1.0 / dx + 1.0 / dy);
+  DtLimit l;
+  l.max_dt_s = 1.0 / rate;
+  l.reason = fmt::format("the explicit gas step is unstable above {:.3g} s for {:g} m/s through {:.3g} x {:.3g} mm "
+                         "cells (Courant and diffusion limits together)",
+                         l.max_dt_s, u, dx * 1e3, dy * 1e3);
+  l.remedy = fmt::format("use time.dt <= {:.3g} s, or coarser gas cells", l.max_dt_s);
+  return l;
+}
+
+std::optional<DtLimit> drag_dt_limit(const Scene& s) {
+  if (!s.gas.enabled || !s.forces.drag) return std::nullopt;
+  const double d = s.particles.diameter_m;
+  const double m = sphere_mass(d, s.particles.density_kg_m3);
+  const GasState air{s.gas.properties.density(), s.gas.properties.viscosity_pa_s};
+  const double g = std::hypot(s.gravity_m_s2.x, s.gravity_m_s2.y);
+  double tau;
+  std::string slip_text;
+  if (g > 0.0) {
+    const double w = terminal_velocity(d, s.particles.density_kg_m3, g, air);
+    tau = m * w / norm(drag_force({0.0, w}, 1.0, d, air));
+    slip_text = fmt::format("at the terminal slip {:.3g} m/s", w);
+  } else {
+    // Stokes: F = 3 pi mu d w, tau = m / (3 pi mu d).
+    tau = m / (3.0 * std::numbers::pi * air.viscosity_pa_s * d);
+    slip_text = "in the Stokes limit";
+  }
+  DtLimit l;
+  l.max_dt_s = 2.0 * tau;
+  l.reason = fmt::format("the drag relaxes a {:g} mm particle's slip in tau = {:.3g} s ({} in clear gas), and the "
+                         "explicit force step diverges above 2 tau = {:.3g} s",
+                         d * 1e3, tau, slip_text, l.max_dt_s);
+  l.remedy = fmt::format("use time.dt <= {:.3g} s (well below it for accuracy)", l.max_dt_s);
+  return l;
+}
+
+std::vector<std::string> dt_limit_violations(const Scene& s) {
+  std::vector<std::string> out;
+  for (const auto& limit : {gas_dt_limit(s), drag_dt_limit(s)})
+    if (limit && s.dt_s > limit->max_dt_s)
+      out.push_back(fmt::format("{:g} s cannot be stable: {}; {}", s.dt_s, limit->reason, limit->remedy));
+  return out;
+}
+
+namespace {
+
+std::string gas_hint(const GasSolver& gas, double dt) {
+  const double stable = gas.stable_dt();
+  return fmt::format("the gas's own explicit limit for the flow reached is {:.3g} s against dt = {:g} s{}", stable,
+                     dt,
+                     dt > stable ? ": dt is above it; reduce time.dt"
+                                 : "; the coupling with dense packed particles may need a smaller dt");
+}
+
+}  // namespace
+
+std::optional<std::string> find_instability(const Simulation& sim) {
+  const ParticleArrays& p = sim.particles();
+  const Domain& d = sim.scene().domain;
+  const double t = sim.time();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const bool finite = std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.vx[i]) &&
+                        std::isfinite(p.vy[i]) && std::isfinite(p.omega[i]);
+    // Outflow sides remove particles at the end of the step; anything far beyond the
+    // domain has been flung there by a diverging force.
+    const double margin = std::max(d.width, d.height);
+    const bool inside = p.x[i] > -margin && p.x[i] < d.width + margin && p.y[i] > -margin && p.y[i] < d.height + margin;
+    if (!finite || !inside)
+      return fmt::format("at t = {:g} s particle {} has position ({:g}, {:g}) m and velocity ({:g}, {:g}) m/s{}", t,
+                         p.id[i], p.x[i], p.y[i], p.vx[i], p.vy[i],
+                         sim.gas() ? "; " + gas_hint(*sim.gas(), sim.scene().dt_s) : std::string());
+  }
+  if (const GasSolver* gas = sim.gas()) {
+    const int nx = gas->grid().nx, ny = gas->grid().ny;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const double pr = gas->pressure()(i, j), u = gas->u()(i, j), v = gas->v()(i, j);
+        if (!(pr > 0.0) || !std::isfinite(pr) || !std::isfinite(u) || !std::isfinite(v))
+          return fmt::format("at t = {:g} s the gas in cell ({}, {}) at ({:.3g}, {:.3g}) m has pressure {:g} Pa and "
+                             "velocity ({:g}, {:g}) m/s; {}",
+                             t, i, j, (i + 0.5) * gas->dx(), (j + 0.5) * gas->dy(), pr, u, v,
+                             gas_hint(*gas, sim.scene().dt_s));
+      }
+  }
+  return std::nullopt;
+}
+
+}  // namespace riser
