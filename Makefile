@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build demo test test-tsan test-asan test-long bench clean
+.PHONY: deps configure build demo test test-tsan test-asan test-fuzz test-stress test-long bench clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -22,12 +22,14 @@ demo: build
 	  --frames $(BUILD_DIR)/demo/riser-non-ideal/frames --movie $(BUILD_DIR)/demo/riser-non-ideal/clusters.mp4
 	@echo "demo: the cluster movie is $(BUILD_DIR)/demo/riser-non-ideal/clusters.mp4 (frames in $(BUILD_DIR)/demo/riser-non-ideal/frames)"
 
-# The default suite: everything except the long physics validations (label `long`), then
-# the engine/GUI handoff under ThreadSanitizer.
+# The default suite: everything except the long physics validations (label `long`; the
+# stress suite runs short), then the threaded parts under ThreadSanitizer, the engine and
+# CLI under AddressSanitizer + UBSan, and the scene and checkpoint fuzzers.
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -LE long
 	@$(MAKE) --no-print-directory test-tsan
 	@$(MAKE) --no-print-directory test-asan
+	@$(MAKE) --no-print-directory test-fuzz
 
 # The engine and CLI tests built with AddressSanitizer and UndefinedBehaviorSanitizer.
 ASAN_DIR ?= $(BUILD_DIR)-asan
@@ -37,7 +39,24 @@ test-asan: deps
 	  || (cat $(ASAN_DIR).configure.log; exit 1)
 	@cmake --build $(ASAN_DIR) -j $(JOBS)
 	@cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS) -LE long
+	  ctest --output-on-failure -j $(JOBS) -LE 'long|stress'
+
+# libFuzzer on scene files and checkpoints (clang, with ASan + UBSan): FUZZ_RUNS mutated
+# inputs each, seeded with the presets, the test scenes and a real checkpoint.
+FUZZ_DIR ?= $(BUILD_DIR)-fuzz
+FUZZ_RUNS ?= 20000
+test-fuzz: build
+	@CC=clang CXX=clang++ cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRISER_FUZZ=ON \
+	  -DRISER_WERROR=OFF -DRISER_BUILD_TESTS=OFF -DRISER_BUILD_RENDER=OFF -DRISER_BUILD_GUI=OFF \
+	  -DRISER_BUILD_BENCH=OFF > $(FUZZ_DIR).configure.log 2>&1 || (cat $(FUZZ_DIR).configure.log; exit 1)
+	@cmake --build $(FUZZ_DIR) -j $(JOBS) --target fuzz_scene fuzz_checkpoint
+	@bash scripts/run-fuzzers.sh $(BUILD_DIR)/bin/riser $(FUZZ_DIR) $(FUZZ_RUNS)
+
+# The stress suite at 20 times the default length; writes the table of docs/stability.md.
+test-stress: build
+	@cd $(BUILD_DIR) && RISER_STRESS_STEPS=20 RISER_STRESS_REPORT=$(CURDIR)/$(BUILD_DIR)/stress-report.md \
+	  ctest --output-on-failure -j 1 -L stress
+	@echo "test-stress: the table is $(BUILD_DIR)/stress-report.md"
 
 # The engine thread and its snapshot handoff built with -fsanitize=thread (engine only).
 TSAN_DIR ?= $(BUILD_DIR)-tsan
@@ -57,4 +76,4 @@ bench: build
 
 clean:
 	@rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log $(BUILD_DIR)-tsan $(BUILD_DIR)-tsan.configure.log \
-	  $(BUILD_DIR)-asan $(BUILD_DIR)-asan.configure.log
+	  $(BUILD_DIR)-asan $(BUILD_DIR)-asan.configure.log $(BUILD_DIR)-fuzz $(BUILD_DIR)-fuzz.configure.log

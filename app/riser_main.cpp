@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "app/bench_command.hpp"
 #include "app/progress.hpp"
 #include "app/run_setup.hpp"
 #ifdef RISER_WITH_RENDER
@@ -50,13 +51,18 @@ struct RunOptions {
 };
 
 // The checkpoint: the scene's text and overrides, then the simulation and the recorder.
-void write_checkpoint(const std::filesystem::path& path, const riser::CheckpointScene& source,
-                      const riser::Simulation& sim, const riser::RunRecorder& recorder) {
+std::string checkpoint_payload(const riser::CheckpointScene& source, const riser::Simulation& sim,
+                               const riser::RunRecorder& recorder) {
   riser::ByteWriter w;
   riser::save_scene_source(w, source);
   sim.save(w);
   recorder.save(w);
-  riser::write_checkpoint_file(path, w.bytes());
+  return w.bytes();
+}
+
+void write_checkpoint(const std::filesystem::path& path, const riser::CheckpointScene& source,
+                      const riser::Simulation& sim, const riser::RunRecorder& recorder) {
+  riser::write_checkpoint_file(path, checkpoint_payload(source, sim, recorder));
 }
 
 int run(const RunOptions& o) {
@@ -107,6 +113,12 @@ int run(const RunOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
   const auto target = static_cast<std::uint64_t>(std::llround(scene.end_time_s / scene.dt_s));
   int status = 0;
+  // The last sound state, kept in memory at every output interval (a copy costs well under
+  // a step): a run that goes unstable leaves it as its checkpoint.
+  const auto sound_every =
+      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(scene.output.interval_s / scene.dt_s)));
+  std::string sound_state = checkpoint_payload(source, sim, recorder);
+  double sound_time = sim.time();
   try {
     while (sim.steps() < target) {
       if (riser::app::interrupted()) {
@@ -120,15 +132,25 @@ int run(const RunOptions& o) {
 #endif
       if (checkpoint_every > 0 && sim.steps() % checkpoint_every == 0)
         write_checkpoint(checkpoint, source, sim, recorder);
+      if (sim.steps() % sound_every == 0) {
+        sound_state = checkpoint_payload(source, sim, recorder);
+        sound_time = sim.time();
+      }
       progress.update(sim.time(), sim.particles().size());
     }
   } catch (const riser::StepFailure& e) {
     fmt::print(stderr, "\nriser: error: the run stopped: {}\n", e.what());
     status = kExitRunFailed;
+    riser::write_checkpoint_file(checkpoint, sound_state);
+    fmt::print(stderr,
+               "riser: the last sound state, t = {:g} s, is in {} (look at it with riser render --resume; "
+               "the outputs in {} run to the failure)\n",
+               sound_time, checkpoint.string(), out.string());
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  // A failed step leaves the state mid-step: keep the last good checkpoint then. The
-  // checkpoint comes before finish(), whose closing row a continued run must not repeat.
+  // A failed step leaves the state mid-step: the checkpoint is then the last sound state,
+  // written above. It comes before finish(), whose closing row a continued run must not
+  // repeat.
   if (status != kExitRunFailed) write_checkpoint(checkpoint, source, sim, recorder);
   recorder.finish(sim, wall);
   if (status == 0) progress.finish(sim.time(), sim.particles().size());
@@ -190,6 +212,8 @@ int main(int argc, char** argv) {
   riser::app::PlotOptions plot_opts;
   CLI::App* plot_cmd = riser::app::add_plot_command(app, plot_opts);
 #endif
+  riser::app::BenchOptions bench_opts;
+  CLI::App* bench_cmd = riser::app::add_bench_command(app, bench_opts);
 
   try {
     app.parse(argc, argv);
@@ -216,6 +240,7 @@ int main(int argc, char** argv) {
     if (*render_cmd) return riser::app::run_render(render_opts);
     if (*plot_cmd) return riser::app::run_plot(plot_opts);
 #endif
+    if (*bench_cmd) return riser::app::run_bench(bench_opts);
     if (*check_cmd) return check(opts);
   } catch (const riser::SceneError& e) {
     for (const auto& p : e.problems()) fmt::print(stderr, "riser: error: {}\n", p);

@@ -41,15 +41,19 @@ void write_checkpoint_file(const std::filesystem::path& path, const std::string&
 std::string read_checkpoint_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CheckpointError(fmt::format("{}: cannot open the checkpoint", path.string()));
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return checkpoint_payload_of(bytes, path.string());
+}
+
+std::string checkpoint_payload_of(std::string_view bytes, const std::string& name) {
   auto fail = [&](const std::string& why) -> CheckpointError {
-    return CheckpointError(fmt::format("{}: {}", path.string(), why));
+    return CheckpointError(fmt::format("{}: {}", name, why));
   };
   if (bytes.size() < 8 || std::memcmp(bytes.data(), kMagic, 8) != 0)
     throw fail("not a RiserLab checkpoint (it does not start with RISERCKP)");
   if (bytes.size() < kHeaderBytes)
     throw fail(fmt::format("truncated: {} bytes, shorter than the {}-byte header", bytes.size(), kHeaderBytes));
-  ByteReader r(std::string_view(bytes).substr(8));
+  ByteReader r(bytes.substr(8));
   const auto version = r.get<std::uint32_t>("the format version");
   const auto mark = r.get<std::uint32_t>("the byte-order mark");
   const auto length = r.get<std::uint64_t>("the payload length");
@@ -63,7 +67,7 @@ std::string read_checkpoint_file(const std::filesystem::path& path) {
   if (length != have)
     throw fail(fmt::format("truncated or padded: the header announces {} bytes of data, the file holds {}",
                            length, have));
-  std::string payload = bytes.substr(kHeaderBytes);
+  std::string payload(bytes.substr(kHeaderBytes));
   if (crc32_of(payload) != crc) throw fail("corrupted: the checksum does not match the data");
   return payload;
 }

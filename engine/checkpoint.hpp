@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/checkpoint_io.hpp"
@@ -27,6 +28,8 @@ struct CheckpointScene {
 void write_checkpoint_file(const std::filesystem::path& path, const std::string& payload);
 // Returns the payload; throws CheckpointError naming the file and the problem.
 std::string read_checkpoint_file(const std::filesystem::path& path);
+// The same checks on a file's bytes already in memory; `name` is used in messages.
+std::string checkpoint_payload_of(std::string_view bytes, const std::string& name);
 
 void save_scene_source(ByteWriter& w, const CheckpointScene& s);
 CheckpointScene load_scene_source(ByteReader& r);

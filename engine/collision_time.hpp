@@ -7,6 +7,7 @@
 namespace riser {
 
 inline constexpr double kNever = std::numeric_limits<double>::infinity();
+inline constexpr double kRestingApproach = 1e-13;  // m/s: slower is resting contact
 
 // Pair with relative position (rx, ry) = r_a - r_b, relative velocity (vx, vy) and contact
 // distance sigma = R_a + R_b. A contact exists when r.v < 0 and
@@ -17,7 +18,14 @@ inline double pair_contact_time(double rx, double ry, double vx, double vy, doub
   const double b = rx * vx + ry * vy;
   if (b >= 0.0) return kNever;
   const double c = rx * rx + ry * ry - sigma * sigma;
-  if (c <= 0.0) return 0.0;
+  if (c <= 0.0) {
+    // Touching: a pair that a perfectly plastic collision (e = 0) has just stopped keeps a
+    // round-off approach speed of order 1e-16 m/s, and colliding it again would repeat
+    // forever at one instant. Below 1e-13 m/s (1e-13 m of overlap per simulated second,
+    // far under the 1e-9 d the engine guarantees) it is not an approach.
+    const double r2 = rx * rx + ry * ry;
+    return b * b > kRestingApproach * kRestingApproach * r2 ? 0.0 : kNever;
+  }
   const double v2 = vx * vx + vy * vy;
   const double d = b * b - v2 * c;
   if (d < 0.0) return kNever;

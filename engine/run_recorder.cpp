@@ -366,7 +366,9 @@ void RunRecorder::finish(const Simulation& sim, double wall_time_s) {
                 // the resume).
                 {"pressure_solves", gas->pressure_correction().solves()},
                 {"pressure_factorisations", gas->pressure_correction().factorisations()},
-                {"pressure_triangular_solves", gas->pressure_correction().preconditioner_solves()}};
+                {"pressure_triangular_solves", gas->pressure_correction().preconditioner_solves()},
+                // dt / tau of the explicit drag update at its largest; unstable above 2.
+                {"max_drag_dt_over_tau", sim.max_drag_stiffness()}};
   }
   write_file_atomically(dir_ / "summary.json", j.dump(2) + "\n");
 }

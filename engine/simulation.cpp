@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "engine/coupling.hpp"
 #include "engine/particle_forces.hpp"
 #include "engine/placement.hpp"
@@ -263,6 +265,7 @@ void Simulation::apply_gas_forces() {
   const double dt = scene_.dt_s;
   const ForceSpec& forces = scene_.forces;
   gas_weights_.resize(particles_.size());
+  drag_stiffness_.resize(particles_.size());
   // Each particle's force depends on its own state and the gas alone: the loop is shared
   // among the threads, each writing only its own particles.
   pool_->for_each_chunk(particles_.size(), [&](std::size_t begin, std::size_t end) {
@@ -274,6 +277,9 @@ void Simulation::apply_gas_forces() {
       const GasNodeWeights w = gas_node_weights(gas.grid(), x, y);
       const Vec2 slip = interpolate_gas_velocity(gas, w) - Vec2{particles_.vx[i], particles_.vy[i]};
       Vec2 f = forces.drag ? drag_force(slip, e, d, state) : Vec2{};
+      // dt / tau of the explicit drag update, tau = m |w| / |F_drag| (engine/stability.hpp).
+      const double speed = norm(slip);
+      drag_stiffness_[i] = speed > 0.0 ? dt * norm(f) / (particles_.mass[i] * speed) : 0.0;
       if (forces.needs_gradients()) {
         // Gradients only when a lift force or the torque is on (issue 3: skip what is unused).
         const GasGradients grad = gas_gradients(gas, w);
@@ -290,6 +296,26 @@ void Simulation::apply_gas_forces() {
       gas_weights_[i] = w;
     }
   });
+  check_drag_stability();
+}
+
+void Simulation::check_drag_stability() {
+  // The explicit update w_{n+1} = (1 - dt/tau) w_n diverges for dt/tau > 2: stop before
+  // free flight carries the overshoot into the collisions, and say which particle.
+  std::size_t worst = 0;
+  for (std::size_t i = 1; i < drag_stiffness_.size(); ++i)
+    if (drag_stiffness_[i] > drag_stiffness_[worst]) worst = i;
+  if (drag_stiffness_.empty()) return;
+  max_drag_stiffness_ = std::max(max_drag_stiffness_, drag_stiffness_[worst]);
+  if (!(drag_stiffness_[worst] <= 2.0)) {
+    const double tau = scene_.dt_s / drag_stiffness_[worst];
+    throw StepFailure(fmt::format(
+        "the drag update went unstable at t = {:g} s: particle {} at ({:g}, {:g}) m, velocity ({:g}, {:g}) m/s, "
+        "relaxes its slip in tau = {:.3g} s, and the explicit force step needs dt <= 2 tau = {:.3g} s "
+        "(dt = {:g} s); reduce time.dt",
+        time(), particles_.id[worst], particles_.x[worst], particles_.y[worst], particles_.vx[worst],
+        particles_.vy[worst], tau, 2.0 * tau, scene_.dt_s));
+  }
 }
 
 void Simulation::return_gas_sources() {

@@ -53,6 +53,9 @@ class Simulation {
   // The gas phase, or nullptr when the scene has none.
   const GasSolver* gas() const { return gas_.get(); }
   const GasStepReport& last_gas_report() const { return gas_report_; }
+  // The largest dt / tau of the explicit drag update so far (unstable above 2): the margin
+  // this run kept (not checkpointed; a resumed run counts from the resume).
+  double max_drag_stiffness() const { return max_drag_stiffness_; }
 
   // Live changes, applied from the next step on.
   void set_collision_params(const CollisionParams& particle, const CollisionParams& wall);
@@ -96,6 +99,7 @@ class Simulation {
   void apply_external_forces();
   void apply_gas_forces();
   void return_gas_sources();
+  void check_drag_stability();
   void remove_outflow();
   void feed_particles();
   void update_feed_velocity();
@@ -119,6 +123,8 @@ class Simulation {
   GasStepReport gas_report_;
   std::vector<Vec2> gas_force_;  // per slot, from gas_forces to gas_sources in one step
   std::vector<GasNodeWeights> gas_weights_;  // per slot, likewise
+  std::vector<double> drag_stiffness_;       // per slot: dt / tau of the drag update
+  double max_drag_stiffness_ = 0.0;          // the largest seen by this process
   std::unique_ptr<WorkerPool> pool_;
 };
 

@@ -114,6 +114,8 @@ vtkSmartPointer<vtkImageData> chart_image(vtkRenderWindow* window, const ChartSp
     }
   }
   if (!spec.right_curves.empty()) style_axis(chart->GetAxis(vtkAxis::RIGHT), spec.right_label);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(spec.log_x);
+  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(spec.log_y);
   window->Render();
   auto image = capture(window);
   window->RemoveRenderer(view->GetRenderer());

@@ -86,3 +86,10 @@ if(RISER_BUILD_GUI)
                    --run-for 0.05 --screenshot ${CMAKE_BINARY_DIR}/riserlab_automation.png --quit)
   set_tests_properties(riserlab_automation PROPERTIES LABELS gui TIMEOUT 120)
 endif()
+
+# The stress suite (docs/stability.md): label stress, in the default run with few steps;
+# `make test-stress` runs it 20 times longer and writes the table in docs/stability.md.
+add_executable(stress_tests stress_suite.cpp)
+target_link_libraries(stress_tests PRIVATE riser_engine riser_options GTest::gtest_main)
+target_compile_definitions(stress_tests PRIVATE RISER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+gtest_discover_tests(stress_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS stress TIMEOUT 1800)

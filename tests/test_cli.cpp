@@ -362,6 +362,33 @@ TEST(CliRender, PlotsOfRunOutputs) {
 }
 #endif
 
+TEST(Cli, ADtThatCannotBeStableIsRefusedAtLoadTime) {
+  // The paper's riser: 5 m/s through 5 mm cells allows at most 0.5 ms.
+  const std::string riser_scene = std::string(RISER_PRESETS_DIR) + "/riser-non-ideal.toml";
+  auto r = riser("check " + riser_scene + " --set time.dt=1e-3");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("time.dt"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("cannot be stable"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("use time.dt <= 0.000499 s"), std::string::npos) << r.output;
+  EXPECT_EQ(riser("check " + riser_scene + " --set time.dt=4e-4").status, 0);
+}
+
+TEST(Cli, ARunThatGoesUnstableStopsWithADiagnosticAndACheckpoint) {
+  // A packed bed at a dt the load-time limits allow but the packed state does not.
+  const auto dir = temp_dir("unstable");
+  const std::string scene = std::string(RISER_TEST_DATA_DIR) + "/packed-inflow.toml";
+  auto r = riser("run " + scene + " -q --set gas.inflow_velocity=1.0 --set time.dt=1e-3 --set output.interval=0.002 --out " +
+                 dir.string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("went unstable at t = "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("reduce time.dt"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the last sound state, t = 0.004 s"), std::string::npos) << r.output;
+  // The checkpoint holds that state: it loads, and continuing fails the same way.
+  r = riser("run --resume " + (dir / "checkpoint.rck").string() + " -q --out " + (dir / "again").string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("went unstable at t = "), std::string::npos) << r.output;
+}
+
 TEST(Cli, CheckValidatesWithoutRunning) {
   auto r = riser("check " + kPreset);
   EXPECT_EQ(r.status, 0);

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Runs the libFuzzer targets (make test-fuzz): RUNS mutated inputs each, seeded with the
+# presets, the test scenes and a checkpoint of the mini riser. A crash, a sanitizer report
+# or a timeout fails; the reproducer is left in the fuzz build directory.
+# Usage: scripts/run-fuzzers.sh RISER_CLI FUZZ_BUILD_DIR RUNS
+set -euo pipefail
+riser=$1 dir=$2 runs=$3
+root=$(cd "$(dirname "$0")/.." && pwd)
+corpus=$dir/corpus
+rm -rf "$corpus"
+mkdir -p "$corpus/scene" "$corpus/checkpoint" "$dir/artifacts"
+cp "$root"/presets/*.toml "$root"/tests/data/*.toml "$corpus/scene/"
+
+# A real checkpoint, as a whole file (first byte even) and as its bare payload (odd).
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+"$riser" run "$root/tests/data/mini-riser.toml" --until 0.002 -q --out "$tmp/run"
+{ printf '\0'; cat "$tmp/run/checkpoint.rck"; } > "$corpus/checkpoint/file"
+# The header is 28 bytes: magic (8), version (4), byte-order mark (4), length (8), CRC (4).
+{ printf '\1'; tail -c +29 "$tmp/run/checkpoint.rck"; } > "$corpus/checkpoint/payload"
+max_len=$(( $(stat -c %s "$corpus/checkpoint/file") + 1024 ))
+
+export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+for target in scene checkpoint; do
+  len=8192
+  [ "$target" = checkpoint ] && len=$max_len
+  echo "fuzz: $target, $runs inputs"
+  "$dir/bin/fuzz_$target" -runs="$runs" -max_len="$len" -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 \
+    -artifact_prefix="$dir/artifacts/$target-" "$corpus/$target" 2> "$dir/fuzz_$target.log" \
+    || { tail -n 60 "$dir/fuzz_$target.log"; echo "fuzz: $target FAILED (log: $dir/fuzz_$target.log)"; exit 1; }
+  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$dir/fuzz_$target.log" | sed "s/^/fuzz: $target: /"
+done
+echo "fuzz: no crash"

@@ -1,0 +1,275 @@
+// The stress suite (issue 7, docs/stability.md): a matrix of collision parameters, gas
+// speeds, dense and packed states, a large system and dt from very small to the largest a
+// scene accepts. After every step of every case: no overlap deeper than 1e-9 d, nothing
+// non-finite, no particle outside the domain, the particle count equal to initial + fed -
+// removed, and no energy growth where physics forbids it. A case may stop only with a
+// StepFailure that names the instability, never with garbage.
+//
+// RISER_STRESS_STEPS multiplies the number of steps (make test-stress: 20); RISER_STRESS_REPORT
+// names a Markdown file that receives one table row per case.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "engine/diagnostics.hpp"
+#include "engine/event_driver.hpp"
+#include "engine/scene_loader.hpp"
+#include "engine/simulation.hpp"
+#include "engine/stability.hpp"
+#include "scene_builders.hpp"
+
+namespace riser {
+namespace {
+
+namespace fs = std::filesystem;
+
+int step_multiplier() {
+  const char* m = std::getenv("RISER_STRESS_STEPS");
+  return m ? std::max(1, std::atoi(m)) : 1;
+}
+
+// Deepest pair overlap through a grid of cells one diameter wide (all pairs would take
+// hours at 1e5 particles); walls and periodic images as in measure_overlap.
+double deepest_pair_overlap(const ParticleArrays& p, const Domain& d) {
+  double rmax = 0.0;
+  for (double r : p.radius) rmax = std::max(rmax, r);
+  if (p.size() < 2000 || rmax == 0.0) return measure_overlap(p, d).max_depth_m;
+  const double h = 2.0 * rmax;
+  const int nx = std::max(1, static_cast<int>(d.width / h)), ny = std::max(1, static_cast<int>(d.height / h));
+  std::unordered_map<long long, std::vector<std::size_t>> cells;
+  auto key = [&](int i, int j) { return static_cast<long long>(j) * (nx + 2) + i; };
+  auto cell_of = [&](double x, double y) {
+    return std::pair{std::clamp(static_cast<int>(x / d.width * nx), 0, nx - 1),
+                     std::clamp(static_cast<int>(y / d.height * ny), 0, ny - 1)};
+  };
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    auto [i, j] = cell_of(p.x[k], p.y[k]);
+    cells[key(i, j)].push_back(k);
+  }
+  double worst = 0.0;
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    auto [i, j] = cell_of(p.x[a], p.y[a]);
+    for (int di = -1; di <= 1; ++di)
+      for (int dj = -1; dj <= 1; ++dj) {
+        auto it = cells.find(key(i + di, j + dj));
+        if (it == cells.end()) continue;
+        for (std::size_t b : it->second) {
+          if (b <= a) continue;
+          const double dist = std::hypot(p.x[a] - p.x[b], p.y[a] - p.y[b]);
+          worst = std::max(worst, p.radius[a] + p.radius[b] - dist);
+        }
+      }
+  }
+  return worst;
+}
+
+struct CaseResult {
+  std::string name;
+  std::uint64_t steps = 0;
+  std::size_t particles = 0;
+  double worst_overlap_d = 0.0;
+  double worst_energy_growth = 0.0;  // relative, where it must not grow
+  std::string stopped;              // the StepFailure, if one stopped the case
+};
+
+std::vector<CaseResult>& report() {
+  static std::vector<CaseResult> rows;
+  return rows;
+}
+
+class ReportWriter : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    const char* path = std::getenv("RISER_STRESS_REPORT");
+    if (!path) return;
+    std::ofstream out(path);
+    out << "| case | steps | particles | deepest overlap / d | energy growth | outcome |\n|---|---|---|---|---|---|\n";
+    for (const CaseResult& r : report())
+      out << fmt::format("| {} | {} | {} | {:.2g} | {} | {} |\n", r.name, r.steps, r.particles, r.worst_overlap_d,
+                         r.worst_energy_growth < 0.0 ? std::string("not bounded") : fmt::format("{:.1e}", r.worst_energy_growth),
+                         r.stopped.empty() ? "clean" : "stopped: " + r.stopped.substr(0, 90) + "...");
+  }
+};
+const auto* const kReportWriter = ::testing::AddGlobalTestEnvironment(new ReportWriter);
+
+// Runs `steps` steps of `scene`, checking the invariants after each. energy_bound: the
+// mechanical energy (kinetic + potential) may not grow (no gas, or still gas without
+// gravity; only where physics forbids growth and the scheme keeps it). may_stop: a StepFailure is
+// acceptable (a dt at the edge of stability), provided it explains itself.
+// A failed invariant ends the case (the rest would only repeat it).
+#define STRESS_CHECK(cond, message)        \
+  if (!(cond)) {                           \
+    ADD_FAILURE() << name << ": " << message; \
+    res.stopped = "invariant failed";      \
+    report().push_back(res);               \
+    return res;                            \
+  }
+
+CaseResult stress(const std::string& name, const Scene& scene, std::uint64_t steps, bool energy_bound, bool may_stop) {
+  CaseResult res;
+  res.name = name;
+  res.worst_energy_growth = energy_bound ? 0.0 : -1.0;
+  Simulation sim(scene);
+  const double d = scene.particles.diameter_m;
+  const std::size_t initial = sim.particles().size();
+  auto mechanical = [&] {
+    return measure_energy_momentum(sim.particles()).total_j() + potential_energy(sim.particles(), scene.gravity_m_s2);
+  };
+  double energy = mechanical();
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    try {
+      sim.step();
+    } catch (const StepFailure& e) {
+      res.stopped = e.what();
+      EXPECT_TRUE(may_stop) << name << ": step " << k << " failed: " << e.what();
+      EXPECT_NE(res.stopped.find("t = "), std::string::npos) << "the diagnostic says when: " << e.what();
+      break;
+    }
+    ++res.steps;
+    const ParticleArrays& p = sim.particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      STRESS_CHECK(std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.vx[i]) &&
+                       std::isfinite(p.vy[i]) && std::isfinite(p.omega[i]),
+                   "particle " << p.id[i] << " not finite at step " << k);
+    STRESS_CHECK(p.size() + sim.particles_removed() == initial + sim.particles_fed(), "mass balance, step " << k);
+    STRESS_CHECK(count_outside(p, scene.domain, 1e-9 * d) == 0, "outside the domain at step " << k);
+    const double overlap = deepest_pair_overlap(p, scene.domain);
+    res.worst_overlap_d = std::max(res.worst_overlap_d, overlap / d);
+    STRESS_CHECK(overlap <= 1e-9 * d, "overlap " << overlap / d << " d at step " << k);
+    if (const GasSolver* gas = sim.gas()) {
+      for (double v : gas->pressure().values()) STRESS_CHECK(std::isfinite(v), "gas pressure, step " << k);
+    }
+    if (energy_bound) {
+      const double now = mechanical();
+      // Round-off of the sums: 1e-12 relative per step.
+      const double growth = (now - energy) / std::max(std::abs(energy), 1e-300);
+      res.worst_energy_growth = std::max(res.worst_energy_growth, growth);
+      STRESS_CHECK(growth <= 1e-12, "energy grew by " << growth << " at step " << k);
+      energy = now;
+    }
+  }
+  res.particles = sim.particles().size();
+  report().push_back(res);
+  return res;
+}
+
+const fs::path kData = RISER_TEST_DATA_DIR;
+
+// --- The collision matrix: e x mu, in a walled box under gravity without gas (energy may
+// only fall) and in the mini riser at three gas speeds.
+
+struct CollisionCase {
+  double e, mu;
+};
+class StressCollisions : public ::testing::TestWithParam<CollisionCase> {};
+
+TEST_P(StressCollisions, WalledBoxWithoutGravity) {
+  // No external force: collisions may only keep (e = 1, mu = 0) or lose energy.
+  const auto [e, mu] = GetParam();
+  Scene s = test::walled_box(0.01, 0.01);
+  test::random_gas(s, 0.3, 0.05);
+  s.dt_s = 1e-4;
+  s.particle_collision = {e, mu, 0.0};
+  s.wall_collision = {e, mu, 0.0};
+  stress(fmt::format("box, e = {}, mu = {}", e, mu), s, 200 * step_multiplier(), true, false);
+}
+
+TEST_P(StressCollisions, WalledBoxUnderGravity) {
+  // Under gravity the kick-drift step's energy oscillates by O(g v dt), so only the other
+  // invariants are asserted; the particles settle into a bed.
+  const auto [e, mu] = GetParam();
+  Scene s = test::walled_box(0.01, 0.01);
+  test::random_gas(s, 0.3, 0.05);
+  s.gravity_m_s2 = {0.0, -9.81};
+  s.dt_s = 1e-4;
+  s.particle_collision = {e, mu, 0.0};
+  s.wall_collision = {e, mu, 0.0};
+  stress(fmt::format("box under gravity, e = {}, mu = {}", e, mu), s, 300 * step_multiplier(), false, false);
+}
+
+TEST_P(StressCollisions, RiserAtThreeGasSpeeds) {
+  const auto [e, mu] = GetParam();
+  for (double u : {0.0, 5.0, 20.0}) {
+    const Scene s = load_scene(kData / "mini-riser.toml",
+                               {fmt::format("collision.e={}", e), fmt::format("collision.mu={}", mu),
+                                fmt::format("collision.wall.e={}", e), fmt::format("collision.wall.mu={}", mu),
+                                fmt::format("gas.inflow_velocity={}", u), "feed.mass_flux=25"});
+    stress(fmt::format("mini riser, e = {}, mu = {}, {} m/s", e, mu, u), s, 100 * step_multiplier(), false, false);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Matrix, StressCollisions,
+                         ::testing::Values(CollisionCase{0.0, 0.0}, CollisionCase{0.0, 0.28}, CollisionCase{0.0, 1.0},
+                                           CollisionCase{0.5, 0.0}, CollisionCase{0.5, 0.28}, CollisionCase{0.5, 1.0},
+                                           CollisionCase{0.94, 0.0}, CollisionCase{0.94, 0.28},
+                                           CollisionCase{0.94, 1.0}, CollisionCase{1.0, 0.0},
+                                           CollisionCase{1.0, 0.28}, CollisionCase{1.0, 1.0}));
+
+// --- Dense and packed states.
+
+TEST(StressStates, SettledDenseBed) {
+  for (const char* e : {"0.9", "0"}) {
+    const Scene s = load_scene(kData / "settled-bed.toml", {std::string("collision.e=") + e,
+                                                             std::string("collision.wall.e=") + e});
+    stress(std::string("settled bed, e = ") + e, s, 500 * step_multiplier(), false, false);
+  }
+}
+
+TEST(StressStates, PackedInletFedFarAboveCapacity) {
+  // 40 times the paper's solids flux into a short riser: the feed cannot place them all
+  // and carries the remainder; nothing may overlap or leak.
+  const Scene s = load_scene(kData / "mini-riser.toml", {"feed.mass_flux=1000"});
+  const CaseResult r = stress("packed inlet, 1000 kg/m2 s", s, 200 * step_multiplier(), false, false);
+  EXPECT_GT(r.particles, 300u);
+}
+
+TEST(StressStates, DenseBedInAStrongInflow) {
+  const Scene s = load_scene(kData / "packed-inflow.toml");
+  stress("packed bed, 5 m/s inflow", s, 100 * step_multiplier(), false, false);
+}
+
+TEST(StressStates, HundredThousandParticles) {
+  Scene s = test::walled_box(0.25, 0.25);
+  test::random_gas(s, 0.3, 0.01);
+  s.dt_s = 1e-4;
+  s.particle_collision = {0.9, 0.28, 0.0};
+  const CaseResult r = stress("1e5 particles, e = 0.9", s, 10 * step_multiplier(), true, false);
+  EXPECT_GT(r.particles, 95000u);
+}
+
+// --- dt from very small to the largest the scene accepts.
+
+TEST(StressDt, FromVerySmallToTheLargestAccepted) {
+  const fs::path scene = kData / "packed-inflow.toml";
+  const Scene base = load_scene(scene, {"gas.inflow_velocity=1.0"});
+  double largest = 1e300;
+  for (const auto& l : {gas_dt_limit(base), drag_dt_limit(base)})
+    if (l) largest = std::min(largest, l->max_dt_s);
+  ASSERT_LT(largest, 1e300);
+  EXPECT_THROW(load_scene(scene, {"gas.inflow_velocity=1.0", fmt::format("time.dt={:.17g}", largest * 1.01)}),
+               SceneError)
+      << "above the limit must be refused at load time";
+  for (double dt : {1e-6, 1e-5, 1e-4, largest * 0.999}) {
+    const Scene s = load_scene(scene, {"gas.inflow_velocity=1.0", fmt::format("time.dt={:.17g}", dt)});
+    // The largest accepted dt may go unstable in the packed bed (the limits checked at load
+    // time are those no state escapes); then it must stop and say so.
+    const auto steps = static_cast<std::uint64_t>(std::ceil(0.01 * step_multiplier() / dt));
+    const CaseResult r = stress(fmt::format("packed bed, 1 m/s, dt = {:.3g} s", dt), s, std::min<std::uint64_t>(steps, 2000), false,
+                                dt > 1e-4);
+    if (!r.stopped.empty()) {
+      EXPECT_NE(r.stopped.find("reduce time.dt"), std::string::npos) << r.stopped;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace riser
