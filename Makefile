@@ -54,6 +54,7 @@ test-fuzz: build
 
 # The stress suite at 20 times the default length; writes the table of docs/stability.md.
 test-stress: build
+	@rm -f $(BUILD_DIR)/stress-report.md
 	@cd $(BUILD_DIR) && RISER_STRESS_STEPS=20 RISER_STRESS_REPORT=$(CURDIR)/$(BUILD_DIR)/stress-report.md \
 	  ctest --output-on-failure -j 1 -L stress
 	@echo "test-stress: the table is $(BUILD_DIR)/stress-report.md"

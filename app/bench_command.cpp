@@ -275,13 +275,14 @@ void write_accuracy(const fs::path& dir, const std::vector<Point>& pts) {
   write_file_atomically(dir / "accuracy.csv", csv);
   write_file_atomically(dir / "accuracy.md", md);
 #ifdef RISER_WITH_RENDER
-  // Error against cost, one curve per case and knob, both axes logarithmic.
+  // Error against cost, one curve per case and knob, in decades (VTK 9.1's log axes drop
+  // the lines of a chart, so the logarithms are plotted on linear axes).
   render::ChartSpec spec;
-  spec.title = "Error against run time";
-  spec.x_label = "wall time (s)";
-  spec.y_label = "error (relative)";
+  spec.title = "Error against run time (each curve sweeps one knob; decades on both axes)";
+  spec.x_label = "log10 wall time (s)";
+  spec.y_label = "log10 relative error";
   spec.y_from_zero = false;
-  spec.log_x = spec.log_y = true;
+  spec.legend_bottom_left = true;
   for (const Point& p : pts) {
     const std::string label = p.case_name + ": " + p.knob;
     auto it = std::find_if(spec.curves.begin(), spec.curves.end(), [&](const auto& c) { return c.label == label; });
@@ -289,8 +290,8 @@ void write_accuracy(const fs::path& dir, const std::vector<Point>& pts) {
       spec.curves.push_back({label, {}, {}, {}});
       it = spec.curves.end() - 1;
     }
-    it->x.push_back(std::max(p.wall_s, 1e-4));
-    it->y.push_back(std::max(p.error, 1e-16));
+    it->x.push_back(std::log10(std::max(p.wall_s, 1e-4)));
+    it->y.push_back(std::log10(std::max(p.error, 1e-16)));
   }
   render::OsmesaWindow window(1200, 800);
   render::write_png(dir / "accuracy.png", render::chart_image(window.window(), spec));

@@ -122,10 +122,18 @@ Simulation::Resumed Simulation::read_resumed(const Scene& scene, ByteReader& r) 
   const std::size_t n = p.id.size();
   for (auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.omega, &p.radius, &p.mass, &p.inertia, &p.last_collision_s})
     if (v->size() != n) r.fail("the particle arrays", "they differ in length");
-  for (std::size_t i = 0; i < n; ++i)
-    if (!(p.radius[i] > 0.0) || 2.0 * p.radius[i] > parts.scene.engine.cell_size_m || !std::isfinite(p.x[i]) ||
-        !std::isfinite(p.y[i]) || !(p.mass[i] > 0.0))
-      r.fail("the particle arrays", "a particle with an impossible size, mass or position");
+  // A saved state is one that passed the step checks: inside the domain (or within a
+  // diameter of it, beyond an outflow, before removal), finite velocities.
+  const Domain& dom = parts.scene.domain;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double margin = 2.0 * p.radius[i];
+    const bool inside = p.x[i] >= -margin && p.x[i] <= dom.width + margin && p.y[i] >= -margin &&
+                        p.y[i] <= dom.height + margin;
+    if (!(p.radius[i] > 0.0) || 2.0 * p.radius[i] > parts.scene.engine.cell_size_m || !inside ||
+        !(p.mass[i] > 0.0) || !(p.inertia[i] > 0.0) || !std::isfinite(p.vx[i]) || !std::isfinite(p.vy[i]) ||
+        !std::isfinite(p.omega[i]) || std::isnan(p.last_collision_s[i]))
+      r.fail("the particle arrays", "a particle with an impossible size, mass, position or velocity");
+  }
   return parts;
 }
 

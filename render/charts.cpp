@@ -95,8 +95,8 @@ vtkSmartPointer<vtkImageData> chart_image(vtkRenderWindow* window, const ChartSp
   chart->SetTitle(spec.title);
   chart->GetTitleProperties()->SetFontSize(18);
   chart->SetShowLegend(true);
-  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
-  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  chart->GetLegend()->SetHorizontalAlignment(spec.legend_bottom_left ? vtkChartLegend::LEFT : vtkChartLegend::RIGHT);
+  chart->GetLegend()->SetVerticalAlignment(spec.legend_bottom_left ? vtkChartLegend::BOTTOM : vtkChartLegend::TOP);
   chart->GetLegend()->GetLabelProperties()->SetFontSize(14);
   int colour = 0;
   add_curves(chart, spec.curves, 0, colour, false);
@@ -114,8 +114,6 @@ vtkSmartPointer<vtkImageData> chart_image(vtkRenderWindow* window, const ChartSp
     }
   }
   if (!spec.right_curves.empty()) style_axis(chart->GetAxis(vtkAxis::RIGHT), spec.right_label);
-  chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(spec.log_x);
-  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(spec.log_y);
   window->Render();
   auto image = capture(window);
   window->RemoveRenderer(view->GetRenderer());

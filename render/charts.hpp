@@ -25,7 +25,7 @@ struct ChartSpec {
   std::string right_label;
   std::vector<Curve> right_curves;
   bool y_from_zero = true;  // the left axis starts at 0 (fractions, masses)
-  bool log_x = false, log_y = false;  // logarithmic axes (error against cost)
+  bool legend_bottom_left = false;  // where the data leave room (the default: top right)
 };
 
 // Draws the chart in `window` and returns its picture; the window is left as it was.

@@ -91,8 +91,10 @@ class ReportWriter : public ::testing::Environment {
   void TearDown() override {
     const char* path = std::getenv("RISER_STRESS_REPORT");
     if (!path) return;
-    std::ofstream out(path);
-    out << "| case | steps | particles | deepest overlap / d | energy growth | outcome |\n|---|---|---|---|---|---|\n";
+    // ctest runs each case in its own process: append, with the header once.
+    const bool fresh = !fs::exists(path) || fs::file_size(path) == 0;
+    std::ofstream out(path, std::ios::app);
+    if (fresh) out << "| case | steps | particles | deepest overlap / d | energy growth | outcome |\n|---|---|---|---|---|---|\n";
     for (const CaseResult& r : report())
       out << fmt::format("| {} | {} | {} | {:.2g} | {} | {} |\n", r.name, r.steps, r.particles, r.worst_overlap_d,
                          r.worst_energy_growth < 0.0 ? std::string("not bounded") : fmt::format("{:.1e}", r.worst_energy_growth),
@@ -183,6 +185,19 @@ TEST_P(StressCollisions, WalledBoxWithoutGravity) {
   stress(fmt::format("box, e = {}, mu = {}", e, mu), s, 200 * step_multiplier(), true, false);
 }
 
+// Low restitution in lasting contact (a bed settled under gravity) is where inelastic
+// collapse lives: with the default tc = 1e-7 s such a bed may need more events per step
+// than the cap, and then the step must stop saying to raise collision.tc; with that advice
+// taken (1e-5 s, still far below the 1e-4 s where Haff's law starts to feel it,
+// docs/performance.md) it must run clean.
+void settle_or_follow_the_advice(const std::string& name, Scene s, std::uint64_t steps, double e) {
+  const CaseResult first = stress(name, s, steps, false, e <= 0.5);
+  if (first.stopped.empty()) return;
+  EXPECT_NE(first.stopped.find("raise collision.tc"), std::string::npos) << first.stopped;
+  s.remedy.tc_s = 1e-5;
+  stress(name + ", tc = 1e-5 s", s, steps, false, false);
+}
+
 TEST_P(StressCollisions, WalledBoxUnderGravity) {
   // Under gravity the kick-drift step's energy oscillates by O(g v dt), so only the other
   // invariants are asserted; the particles settle into a bed.
@@ -193,7 +208,7 @@ TEST_P(StressCollisions, WalledBoxUnderGravity) {
   s.dt_s = 1e-4;
   s.particle_collision = {e, mu, 0.0};
   s.wall_collision = {e, mu, 0.0};
-  stress(fmt::format("box under gravity, e = {}, mu = {}", e, mu), s, 300 * step_multiplier(), false, false);
+  settle_or_follow_the_advice(fmt::format("box under gravity, e = {}, mu = {}", e, mu), s, 300 * step_multiplier(), e);
 }
 
 TEST_P(StressCollisions, RiserAtThreeGasSpeeds) {
@@ -218,9 +233,9 @@ INSTANTIATE_TEST_SUITE_P(Matrix, StressCollisions,
 
 TEST(StressStates, SettledDenseBed) {
   for (const char* e : {"0.9", "0"}) {
-    const Scene s = load_scene(kData / "settled-bed.toml", {std::string("collision.e=") + e,
+    Scene s = load_scene(kData / "settled-bed.toml", {std::string("collision.e=") + e,
                                                              std::string("collision.wall.e=") + e});
-    stress(std::string("settled bed, e = ") + e, s, 500 * step_multiplier(), false, false);
+    settle_or_follow_the_advice(std::string("settled bed, e = ") + e, s, 500 * step_multiplier(), std::stod(e));
   }
 }
 
