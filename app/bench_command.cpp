@@ -122,6 +122,32 @@ Point haff(const std::string& knob, double value, bool quick) {
   return {"Haff's law", knob, value, std::abs(ke / haff_ke - 1.0), wall, is_default};
 }
 
+// --- The bouncing ball (the preset): each apex keeps e^2 of the height above the floor.
+// The apex is first order in dt (gravity acts once per step, the flight is straight).
+Point bouncing_ball(double dt) {
+  const Scene s = load_scene(fs::path(RISER_PRESETS_DIR) / "bouncing-ball.toml", {fmt::format("time.dt={}", dt)});
+  const double e = s.wall_collision.e, r = 0.5 * s.particles.diameter_m;
+  const auto start = Clock::now();
+  Simulation sim(s);
+  std::vector<double> apex;
+  double highest = sim.particles().y[0] - r, last_vy = sim.particles().vy[0];
+  while (apex.size() < 4 && sim.time() < 2.0) {
+    sim.step();
+    const double h = sim.particles().y[0] - r, vy = sim.particles().vy[0];
+    highest = std::max(highest, h);
+    if (last_vy > 0.0 && vy <= 0.0) {  // just past an apex
+      apex.push_back(highest);
+      highest = h;
+    }
+    if (last_vy < 0.0 && vy > 0.0) highest = h;  // a bounce: the next apex starts here
+    last_vy = vy;
+  }
+  const double wall = seconds_since(start);
+  double worst = 0.0;
+  for (std::size_t k = 1; k < apex.size(); ++k) worst = std::max(worst, std::abs(apex[k] / apex[k - 1] / (e * e) - 1.0));
+  return {"bouncing ball", "dt (s)", dt, worst, wall, dt == 1e-5};
+}
+
 // --- Plane Poiseuille flow (walls at x = 0 and W, periodic in y, a body force).
 Point poiseuille(int nx, double tolerance) {
   GasGridSpec grid;
@@ -244,6 +270,7 @@ std::vector<Point> accuracy_points(bool quick) {
   for (double dt : {2e-3, 1e-3, 5e-4, 2e-4, 1e-4, 5e-5, 2e-5}) note(settling(dt));
   for (double c : {1.0, 1.5, 2.0, 3.0, 4.0}) note(haff("neighbour cell (d)", c, quick));
   for (double tc : {1e-8, 1e-7, 1e-6, 1e-5, 1e-4}) note(haff("collapse tc (s)", tc, quick));
+  for (double dt : {1e-3, 1e-4, 1e-5, 1e-6}) note(bouncing_ball(dt));
   for (int nx : {4, 8, 16, 32}) note(poiseuille(nx, 1e-8));
   for (double tol : {1e-2, 1e-4, 1e-6, 1e-10}) note(poiseuille(16, tol));
   for (double dt : {4e-4, 2e-4, 1e-4, 5e-5}) note(suspension("dt (s)", dt));

@@ -113,10 +113,11 @@ int run(const RunOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
   const auto target = static_cast<std::uint64_t>(std::llround(scene.end_time_s / scene.dt_s));
   int status = 0;
-  // The last sound state, kept in memory at every output interval (a copy costs well under
-  // a step): a run that goes unstable leaves it as its checkpoint.
-  const auto sound_every =
-      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(scene.output.interval_s / scene.dt_s)));
+  // The last sound state, kept in memory at every output interval but at most every 0.1
+  // simulated seconds (the state carries the run's records, megabytes by the end of a long
+  // riser run): a run that goes unstable leaves it as its checkpoint.
+  const auto sound_every = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::llround(std::max(scene.output.interval_s, 0.1) / scene.dt_s)));
   std::string sound_state = checkpoint_payload(source, sim, recorder);
   double sound_time = sim.time();
   try {

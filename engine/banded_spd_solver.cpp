@@ -42,28 +42,62 @@ namespace {
 // Written out rather than calling dpbtrs: at kd = 16 the reference BLAS's dtbsv is bound by
 // the latency of a division per column and by loop bookkeeping, while these contiguous
 // columns vectorise and multiply by reciprocals (measured: docs/performance.md). K > 0
-// fixes the half-bandwidth at compile time for the columns whose whole band lies inside
-// the matrix; K = 0 handles any.
+// fixes the half-bandwidth at compile time (the riser's 8, 16 or 32 cells across); K = 0
+// handles any, one column at a time.
 template <int K>
 void band_triangular_solves(const double* factor, const double* inv_diag, int n, int kd, double* x) {
-  using Column = Eigen::Matrix<double, (K > 0 ? K : 1), 1>;
   using Dynamic = Eigen::Map<const Eigen::VectorXd>;
   const int ld = kd + 1;
-  for (int j = 0; j < n; ++j) {
-    const double* col = factor + static_cast<std::size_t>(j) * ld;
+  auto column = [&](int j) { return factor + static_cast<std::size_t>(j) * ld; };
+  // Forward, L y = b. Where two consecutive columns have their whole band inside the
+  // matrix they are taken together: the second unknown follows from the first in
+  // registers, and one pass updates the rows below both, which halves the chain of
+  // dependent loads and stores that bounds this loop.
+  int j = 0;
+  if constexpr (K > 1) {
+    for (; j + 1 + K <= n - 1; j += 2) {
+      const double* c0 = column(j);
+      const double* c1 = c0 + ld;
+      const double x0 = x[j] * inv_diag[j];
+      const double x1 = (x[j + 1] - c0[1] * x0) * inv_diag[j + 1];
+      x[j] = x0;
+      x[j + 1] = x1;
+      double* below = x + j + 2;
+      for (int t = 0; t < K - 1; ++t) below[t] -= x0 * c0[2 + t] + x1 * c1[1 + t];
+      below[K - 1] -= x1 * c1[K];
+    }
+  }
+  for (; j < n; ++j) {
+    const double* col = column(j);
     x[j] *= inv_diag[j];
     const int len = std::min(kd, n - 1 - j);
-    if (K > 0 && len == K)
-      Eigen::Map<Column>(x + j + 1) -= x[j] * Eigen::Map<const Column>(col + 1);
-    else
-      Eigen::Map<Eigen::VectorXd>(x + j + 1, len) -= x[j] * Dynamic(col + 1, len);
+    Eigen::Map<Eigen::VectorXd>(x + j + 1, len) -= x[j] * Dynamic(col + 1, len);
   }
-  for (int j = n - 1; j >= 0; --j) {
-    const double* col = factor + static_cast<std::size_t>(j) * ld;
+  // Backward, L^T x = y: the last columns one by one (their bands are cut by the end of
+  // the matrix), then pairs, where the second sum's terms but one do not wait for the
+  // first unknown.
+  j = n - 1;
+  for (; j >= 0 && (K <= 1 || j + K > n - 1); --j) {
+    const double* col = column(j);
     const int len = std::min(kd, n - 1 - j);
-    const double sum = K > 0 && len == K ? Eigen::Map<const Column>(col + 1).dot(Eigen::Map<const Column>(x + j + 1))
-                                         : Dynamic(col + 1, len).dot(Dynamic(x + j + 1, len));
-    x[j] = (x[j] - sum) * inv_diag[j];
+    x[j] = (x[j] - Dynamic(col + 1, len).dot(Dynamic(x + j + 1, len))) * inv_diag[j];
+  }
+  if constexpr (K > 1) {
+    for (; j >= 1; j -= 2) {
+      const double* c1 = column(j);
+      const double* c0 = column(j - 1);
+      double s1 = 0.0, s0 = 0.0;
+      for (int t = 1; t <= K; ++t) s1 += c1[t] * x[j + t];
+      for (int t = 2; t <= K; ++t) s0 += c0[t] * x[j - 1 + t];
+      const double x1 = (x[j] - s1) * inv_diag[j];
+      x[j] = x1;
+      x[j - 1] = (x[j - 1] - s0 - c0[1] * x1) * inv_diag[j - 1];
+    }
+    for (; j >= 0; --j) {
+      const double* col = column(j);
+      const int len = std::min(kd, n - 1 - j);
+      x[j] = (x[j] - Dynamic(col + 1, len).dot(Dynamic(x + j + 1, len))) * inv_diag[j];
+    }
   }
 }
 

@@ -377,12 +377,12 @@ TEST(Cli, ARunThatGoesUnstableStopsWithADiagnosticAndACheckpoint) {
   // A packed bed at a dt the load-time limits allow but the packed state does not.
   const auto dir = temp_dir("unstable");
   const std::string scene = std::string(RISER_TEST_DATA_DIR) + "/packed-inflow.toml";
-  auto r = riser("run " + scene + " -q --set gas.inflow_velocity=1.0 --set time.dt=1e-3 --set output.interval=0.002 --out " +
+  auto r = riser("run " + scene + " -q --set gas.inflow_velocity=1.0 --set time.dt=1e-3 --out " +
                  dir.string());
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("went unstable at t = "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("reduce time.dt"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("the last sound state, t = 0.004 s"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the last sound state, t = 0 s"), std::string::npos) << r.output;
   // The checkpoint holds that state: it loads, and continuing fails the same way.
   r = riser("run --resume " + (dir / "checkpoint.rck").string() + " -q --out " + (dir / "again").string());
   EXPECT_EQ(r.status, 1) << r.output;

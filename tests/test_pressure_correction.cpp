@@ -59,8 +59,12 @@ Eigen::VectorXd random_rhs(int n, std::mt19937& rng) {
   return b;
 }
 
-TEST(BandedSpdSolver, SolvesABandedSystemLikeADenseCholesky) {
-  const int n = 200, kd = 7;
+class BandedSpdSolverWidths : public ::testing::TestWithParam<int> {};
+
+// kd = 7 runs the general loops; 8, 16 and 32 the fixed-width paired ones (with n odd and
+// even, so that the unpaired ends are exercised).
+TEST_P(BandedSpdSolverWidths, SolvesABandedSystemLikeADenseCholesky) {
+  const int kd = GetParam(), n = 150 + kd;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   riser::BandedSpdSolver band(n, kd);
@@ -84,6 +88,8 @@ TEST(BandedSpdSolver, SolvesABandedSystemLikeADenseCholesky) {
   band.multiply({ref.data(), static_cast<std::size_t>(n)}, {y.data(), static_cast<std::size_t>(n)});
   EXPECT_LT((y - a * ref).norm() / b.norm(), 1e-13);
 }
+
+INSTANTIATE_TEST_SUITE_P(Widths, BandedSpdSolverWidths, ::testing::Values(7, 8, 16, 32));
 
 TEST(BandedSpdSolver, ReportsAMatrixThatIsNotPositiveDefinite) {
   riser::BandedSpdSolver band(3, 1);
