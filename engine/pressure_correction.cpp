@@ -111,7 +111,6 @@ PressureSolveReport PressureCorrection::solve_direct(const Eigen::VectorXd& b, d
                                                      Eigen::VectorXd& x) {
   // The factor of this very operator: one solve, then iterative refinement to the tolerance.
   PressureSolveReport rep;
-  rep.refactorised = true;
   const double b_norm = std::max(b.norm(), 1e-300);
   x = b;
   factor_->apply_inverse(x);

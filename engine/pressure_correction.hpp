@@ -19,7 +19,6 @@ namespace riser {
 struct PressureSolveReport {
   int preconditioner_solves = 0;
   double relative_residual = 0.0;
-  bool refactorised = false;
 };
 
 class PressureCorrection {
