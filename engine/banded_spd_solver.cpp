@@ -49,22 +49,30 @@ void band_triangular_solves(const double* factor, const double* inv_diag, int n,
   using Dynamic = Eigen::Map<const Eigen::VectorXd>;
   const int ld = kd + 1;
   auto column = [&](int j) { return factor + static_cast<std::size_t>(j) * ld; };
-  // Forward, L y = b. Where two consecutive columns have their whole band inside the
-  // matrix they are taken together: the second unknown follows from the first in
-  // registers, and one pass updates the rows below both, which halves the chain of
+  // Forward, L y = b. Where four consecutive columns have their whole band inside the
+  // matrix they are taken together: the block's unknowns follow one from another in
+  // registers, and one pass updates the rows below all four, which quarters the chain of
   // dependent loads and stores that bounds this loop.
   int j = 0;
-  if constexpr (K > 1) {
-    for (; j + 1 + K <= n - 1; j += 2) {
+  if constexpr (K > 3) {
+    for (; j + 3 + K <= n - 1; j += 4) {
       const double* c0 = column(j);
       const double* c1 = c0 + ld;
+      const double* c2 = c1 + ld;
+      const double* c3 = c2 + ld;
       const double x0 = x[j] * inv_diag[j];
       const double x1 = (x[j + 1] - c0[1] * x0) * inv_diag[j + 1];
+      const double x2 = (x[j + 2] - c0[2] * x0 - c1[1] * x1) * inv_diag[j + 2];
+      const double x3 = (x[j + 3] - c0[3] * x0 - c1[2] * x1 - c2[1] * x2) * inv_diag[j + 3];
       x[j] = x0;
       x[j + 1] = x1;
-      double* below = x + j + 2;
-      for (int t = 0; t < K - 1; ++t) below[t] -= x0 * c0[2 + t] + x1 * c1[1 + t];
-      below[K - 1] -= x1 * c1[K];
+      x[j + 2] = x2;
+      x[j + 3] = x3;
+      double* below = x + j + 4;
+      for (int t = 0; t <= K - 4; ++t) below[t] -= x0 * c0[4 + t] + x1 * c1[3 + t] + x2 * c2[2 + t] + x3 * c3[1 + t];
+      below[K - 3] -= x1 * c1[K] + x2 * c2[K - 1] + x3 * c3[K - 2];
+      below[K - 2] -= x2 * c2[K] + x3 * c3[K - 1];
+      below[K - 1] -= x3 * c3[K];
     }
   }
   for (; j < n; ++j) {
@@ -74,24 +82,34 @@ void band_triangular_solves(const double* factor, const double* inv_diag, int n,
     Eigen::Map<Eigen::VectorXd>(x + j + 1, len) -= x[j] * Dynamic(col + 1, len);
   }
   // Backward, L^T x = y: the last columns one by one (their bands are cut by the end of
-  // the matrix), then pairs, where the second sum's terms but one do not wait for the
-  // first unknown.
+  // the matrix), then blocks of four.
   j = n - 1;
-  for (; j >= 0 && (K <= 1 || j + K > n - 1); --j) {
+  for (; j >= 0 && (K <= 3 || j + K > n - 1); --j) {
     const double* col = column(j);
     const int len = std::min(kd, n - 1 - j);
     x[j] = (x[j] - Dynamic(col + 1, len).dot(Dynamic(x + j + 1, len))) * inv_diag[j];
   }
-  if constexpr (K > 1) {
-    for (; j >= 1; j -= 2) {
-      const double* c1 = column(j);
-      const double* c0 = column(j - 1);
-      double s1 = 0.0, s0 = 0.0;
-      for (int t = 1; t <= K; ++t) s1 += c1[t] * x[j + t];
-      for (int t = 2; t <= K; ++t) s0 += c0[t] * x[j - 1 + t];
-      const double x1 = (x[j] - s1) * inv_diag[j];
-      x[j] = x1;
-      x[j - 1] = (x[j - 1] - s0 - c0[1] * x1) * inv_diag[j - 1];
+  if constexpr (K > 3) {
+    // Four columns at a time: the sums over the unknowns already found first (they do not
+    // wait on one another), then the block's four in registers.
+    for (; j >= 3; j -= 4) {
+      const double* c3 = column(j);
+      const double* c2 = c3 - ld;
+      const double* c1 = c2 - ld;
+      const double* c0 = c1 - ld;
+      double s3 = 0.0, s2 = 0.0, s1 = 0.0, s0 = 0.0;
+      for (int t = 1; t <= K; ++t) s3 += c3[t] * x[j + t];
+      for (int t = 2; t <= K; ++t) s2 += c2[t] * x[j - 1 + t];
+      for (int t = 3; t <= K; ++t) s1 += c1[t] * x[j - 2 + t];
+      for (int t = 4; t <= K; ++t) s0 += c0[t] * x[j - 3 + t];
+      const double x3 = (x[j] - s3) * inv_diag[j];
+      const double x2 = (x[j - 1] - s2 - c2[1] * x3) * inv_diag[j - 1];
+      const double x1 = (x[j - 2] - s1 - c1[1] * x2 - c1[2] * x3) * inv_diag[j - 2];
+      const double x0 = (x[j - 3] - s0 - c0[1] * x1 - c0[2] * x2 - c0[3] * x3) * inv_diag[j - 3];
+      x[j] = x3;
+      x[j - 1] = x2;
+      x[j - 2] = x1;
+      x[j - 3] = x0;
     }
     for (; j >= 0; --j) {
       const double* col = column(j);

@@ -5,35 +5,40 @@
 
 namespace riser {
 
-void CalendarQueue::build(const std::vector<double>& keys) {
+void CalendarQueue::build(const std::vector<double>& keys, double horizon) {
   const int n = static_cast<int>(keys.size());
+  horizon_ = horizon;
   node_.resize(n);
-  for (int i = 0; i < n; ++i) node_[i] = {keys[i], -1, -1, kOverflow};
-  buckets_ = std::max(16, 2 * n);
-  head_.assign(buckets_, -1);
   overflow_head_ = -1;
   count_in_year_ = 0;
   current_ = 0;
   min_item_ = -1;
   min_valid_ = false;
-  for (int i = n - 1; i >= 0; --i) link(i, kOverflow);
   // Width from the density of the earliest keys: about two entries per bucket there.
-  std::vector<double> finite;
-  finite.reserve(n);
-  for (double k : keys)
-    if (k < kInfinity) finite.push_back(k);
-  if (finite.empty()) {
+  sample_.clear();
+  for (int i = n - 1; i >= 0; --i) {
+    node_[i] = {keys[i], -1, -1, kBeyondHorizon};
+    if (keys[i] <= horizon && keys[i] < kInfinity) sample_.push_back(keys[i]);
+  }
+  const int near = static_cast<int>(sample_.size());
+  buckets_ = std::max(16, 2 * near);
+  head_.assign(buckets_, -1);
+  if (sample_.empty()) {
     year_start_ = 0.0;
     width_ = 1.0;
-    return;
+  } else {
+    const std::size_t q = std::min(sample_.size() - 1, std::max<std::size_t>(8, sample_.size() / 10));
+    std::nth_element(sample_.begin(), sample_.begin() + q, sample_.end());
+    year_start_ = *std::min_element(sample_.begin(), sample_.begin() + q + 1);
+    const double span = sample_[q] - year_start_;
+    width_ = q > 0 && span > 0.0 ? 2.0 * span / static_cast<double>(q) : 1.0;
+    if (!std::isfinite(width_) || width_ <= 0.0) width_ = 1.0;
   }
-  const std::size_t q = std::min(finite.size() - 1, std::max<std::size_t>(8, finite.size() / 10));
-  std::nth_element(finite.begin(), finite.begin() + q, finite.end());
-  const double start = *std::min_element(finite.begin(), finite.begin() + q + 1);
-  const double span = finite[q] - start;
-  double width = q > 0 && span > 0.0 ? 2.0 * span / static_cast<double>(q) : 1.0;
-  if (!std::isfinite(width) || width <= 0.0) width = 1.0;
-  start_year(start, width);
+  pops_this_year_ = 0;
+  // In reverse, so that each list runs in index order (the order does not matter for the
+  // pops, which compare keys and indices, only for a repeatable layout).
+  for (int i = n - 1; i >= 0; --i)
+    if (keys[i] <= horizon) link(i, bucket_for(keys[i]));
 }
 
 int CalendarQueue::bucket_for(double key) const {
@@ -45,6 +50,10 @@ int CalendarQueue::bucket_for(double key) const {
 }
 
 void CalendarQueue::link(int i, int bucket) {
+  if (bucket == kBeyondHorizon) {
+    node_[i].bucket = kBeyondHorizon;
+    return;
+  }
   int& head = bucket == kOverflow ? overflow_head_ : head_[bucket];
   node_[i].next = head;
   node_[i].prev = -1;
@@ -56,6 +65,7 @@ void CalendarQueue::link(int i, int bucket) {
 
 void CalendarQueue::unlink(int i) {
   const int b = node_[i].bucket;
+  if (b == kBeyondHorizon) return;
   if (node_[i].prev >= 0) {
     node_[node_[i].prev].next = node_[i].next;
   } else {
@@ -70,7 +80,7 @@ void CalendarQueue::update(int i, double key) {
   if (was_min) ++pops_this_year_;  // the driver moves the top once it has handled it
   unlink(i);
   node_[i].key = key;
-  const int b = bucket_for(key);
+  const int b = key <= horizon_ ? bucket_for(key) : kBeyondHorizon;
   link(i, b);
   if (was_min) {
     min_valid_ = false;

@@ -7,6 +7,11 @@
 //
 // It pops in exactly the order of EventHeap, ties broken by item index, so the two are
 // interchangeable and the heap serves as its reference in the tests.
+//
+// A horizon leaves the keys beyond it out altogether: a driver that rebuilds its
+// predictions every step (the riser: forces change every velocity) only ever pops the few
+// keys inside the step, and building the queue then costs a pass over the keys, not a
+// bucket sort of all of them.
 #include <cstdint>
 #include <vector>
 
@@ -14,7 +19,9 @@ namespace riser {
 
 class CalendarQueue {
  public:
-  void build(const std::vector<double>& keys);
+  // Keys above horizon are left out until the next build; top() and top_key() then see
+  // only the keys at or below it.
+  void build(const std::vector<double>& keys, double horizon = kInfinity);
   void update(int i, double key);
   int top() {
     settle();
@@ -30,6 +37,7 @@ class CalendarQueue {
  private:
   static constexpr double kInfinity = __builtin_huge_val();
   static constexpr int kOverflow = -1;
+  static constexpr int kBeyondHorizon = -2;  // in no list
 
   bool less(int a, int b) const {
     return node_[a].key < node_[b].key || (node_[a].key == node_[b].key && a < b);
@@ -53,6 +61,8 @@ class CalendarQueue {
   int overflow_head_ = -1;
   int buckets_ = 1;
   double width_ = 1.0;
+  double horizon_ = kInfinity;
+  std::vector<double> sample_;  // scratch of build()
   double year_start_ = 0.0;     // time at the start of bucket 0 of this year
   int current_ = 0;             // bucket holding the earliest keys
   int min_item_ = -1;           // cached minimum of the current bucket

@@ -26,22 +26,17 @@ NodeWeights lattice_weights(double x, double y, double x0, double y0, double hx,
   const double s = (x - x0) / hx, t = (y - y0) / hy;
   const int a = static_cast<int>(std::floor(s)), b = static_cast<int>(std::floor(t));
   const double fs = std::clamp(s - a, 0.0, 1.0), ft = std::clamp(t - b, 0.0, 1.0);
-  auto fold_a = [&](int k) {
-    if (n_wrap > 0) return ((k % n_wrap) + n_wrap) % n_wrap;
-    return std::clamp(k, a_lo, a_hi);
+  auto fold = [](int k, int lo, int hi, int wrap) {
+    if (wrap > 0) return ((k % wrap) + wrap) % wrap;
+    return std::clamp(k, lo, hi);
   };
-  auto fold_b = [&](int k) {
-    if (n_wrap_y > 0) return ((k % n_wrap_y) + n_wrap_y) % n_wrap_y;
-    return std::clamp(k, b_lo, b_hi);
-  };
+  // Two columns and two rows, folded once each, make the four nodes.
+  const int a0 = fold(a, a_lo, a_hi, n_wrap), a1 = fold(a + 1, a_lo, a_hi, n_wrap);
+  const int b0 = fold(b, b_lo, b_hi, n_wrap_y), b1 = fold(b + 1, b_lo, b_hi, n_wrap_y);
   NodeWeights nw;
-  const int ia[4] = {a, a + 1, a, a + 1}, jb[4] = {b, b, b + 1, b + 1};
-  const double w[4] = {(1 - fs) * (1 - ft), fs * (1 - ft), (1 - fs) * ft, fs * ft};
-  for (int k = 0; k < 4; ++k) {
-    nw.i[k] = fold_a(ia[k]);
-    nw.j[k] = fold_b(jb[k]);
-    nw.w[k] = w[k];
-  }
+  nw.i = {a0, a1, a0, a1};
+  nw.j = {b0, b0, b1, b1};
+  nw.w = {(1 - fs) * (1 - ft), fs * (1 - ft), (1 - fs) * ft, fs * ft};
   return nw;
 }
 
@@ -103,10 +98,14 @@ GasGradients gas_gradients(const GasSolver& gas, double x, double y) {
 }
 
 void add_reaction(GasSolver& gas, const GasNodeWeights& w, Vec2 f, double depth) {
+  // Force per unit volume once, not once per node: a division each costs more than the rest.
   const double volume = gas.dx() * gas.dy() * depth;
+  const double sx = f.x / volume, sy = f.y / volume;
+  Field2D& source_x = gas.source_x();
+  Field2D& source_y = gas.source_y();
   for (int k = 0; k < 4; ++k) {
-    gas.source_x()(w.u.i[k], w.u.j[k]) -= w.u.w[k] * f.x / volume;
-    gas.source_y()(w.v.i[k], w.v.j[k]) -= w.v.w[k] * f.y / volume;
+    source_x(w.u.i[k], w.u.j[k]) -= w.u.w[k] * sx;
+    source_y(w.v.i[k], w.v.j[k]) -= w.v.w[k] * sy;
   }
 }
 
@@ -119,7 +118,7 @@ namespace {
 // One particle's share of the solid area: up to four cells (a disk no wider than a cell
 // touches at most a 2 x 2 block), or none when it must be done the general way.
 struct AreaShare {
-  std::array<int, 4> cell{};
+  std::array<int, 4> column{}, row{};  // the cells, kept as (i, j): no division to find them
   std::array<double, 4> area{};
   int count = 0;
   bool general = false;
@@ -145,7 +144,8 @@ AreaShare area_share(const GasGridSpec& g, double dx, double dy, bool wrap, doub
   const CellSpan c = cells_touched(g, dx, dy, cx, cy, r);
   if (c.i0 == c.i1 && c.j0 == c.j1 && c.i0 >= 0 && c.i0 < g.nx && cy - r >= c.j0 * dy && cy + r < (c.j0 + 1) * dy) {
     // Inside one cell: the whole disk, without the closed-form overlap.
-    share.cell[0] = c.j0 * g.nx + c.i0;
+    share.column[0] = c.i0;
+    share.row[0] = c.j0;
     share.area[0] = std::numbers::pi * r * r;
     share.count = 1;
     return share;
@@ -158,7 +158,8 @@ AreaShare area_share(const GasGridSpec& g, double dx, double dy, bool wrap, doub
     const int ic = wrapped_column(g, i, wrap);
     if (ic < 0) continue;
     for (int j = c.j0; j <= c.j1; ++j) {
-      share.cell[share.count] = j * g.nx + ic;
+      share.column[share.count] = ic;
+      share.row[share.count] = j;
       share.area[share.count] = disk_rectangle_overlap(cx, cy, r, i * dx, j * dy, (i + 1) * dx, (j + 1) * dy);
       ++share.count;
     }
@@ -191,7 +192,7 @@ void compute_void_fraction(const ParticleArrays& p, PorosityModel model, GasSolv
   for (std::size_t n = 0; n < p.size(); ++n) {
     const AreaShare& s = shares[n];
     if (!s.general) {
-      for (int k = 0; k < s.count; ++k) solid(s.cell[k] % g.nx, s.cell[k] / g.nx) += s.area[k];
+      for (int k = 0; k < s.count; ++k) solid(s.column[k], s.row[k]) += s.area[k];
       continue;
     }
     const double r = p.radius[n], cx = p.x[n], cy = p.y[n];

@@ -19,6 +19,11 @@ EventDriver::EventDriver(ParticleArrays& particles, EventDriverSettings settings
     grid_.configure(settings_.domain, settings_.cell_size_m);
   }
   build_neighbour_tables();
+  const Domain& dom = settings_.domain;
+  for (Side side : {Side::left, Side::right, Side::bottom, Side::top})
+    reflects_[static_cast<int>(side)] = dom.reflects(side);
+  width_ = dom.width;
+  height_ = dom.height;
 }
 
 void EventDriver::build_neighbour_tables() {
@@ -41,13 +46,14 @@ void EventDriver::build_neighbour_tables() {
   }
 }
 
-void EventDriver::cell_insert(int i, int cell) {
+void EventDriver::cell_insert(int i, int ix, int iy) {
   Flight& q = f_[i];
+  const int cell = grid_.index(ix, iy);
   q.next = head_[cell];
   head_[cell] = i;
   q.cell = cell;
-  q.ix = static_cast<std::int16_t>(grid_.column(cell));
-  q.iy = static_cast<std::int16_t>(grid_.row(cell));
+  q.ix = static_cast<std::int16_t>(ix);
+  q.iy = static_cast<std::int16_t>(iy);
 }
 
 void EventDriver::cell_remove(int i) {
@@ -56,16 +62,22 @@ void EventDriver::cell_remove(int i) {
   *link = f_[i].next;
 }
 
+void EventDriver::fold_periodic_images() {
+  // Periodic images are folded back here, where no prediction depends on them yet.
+  const Domain& dom = settings_.domain;
+  const std::size_t n = p_.size();
+  if (dom.periodic_x())
+    for (std::size_t i = 0; i < n; ++i) p_.x[i] -= dom.width * std::floor(p_.x[i] / dom.width);
+  if (dom.periodic_y())
+    for (std::size_t i = 0; i < n; ++i) p_.y[i] -= dom.height * std::floor(p_.y[i] / dom.height);
+}
+
 void EventDriver::sort_by_cell() {
   // Slots in cell order (a counting sort), so that particles near in space are near in
   // memory and a prediction touches a few cache lines, not one per neighbour.
   const int n = static_cast<int>(p_.size());
-  const Domain& dom = settings_.domain;
   std::vector<int> cell(n), start(grid_.cell_count() + 1, 0);
   for (int i = 0; i < n; ++i) {
-    // Periodic images are folded back here, where no prediction depends on them yet.
-    if (dom.periodic_x()) p_.x[i] -= dom.width * std::floor(p_.x[i] / dom.width);
-    if (dom.periodic_y()) p_.y[i] -= dom.height * std::floor(p_.y[i] / dom.height);
     cell[i] = grid_.index(grid_.column_of(p_.x[i]), grid_.row_of(p_.y[i]));
     ++start[cell[i] + 1];
   }
@@ -77,46 +89,50 @@ void EventDriver::sort_by_cell() {
 
 void EventDriver::rebuild() {
   const int n = static_cast<int>(p_.size());
-  const Domain& dom = settings_.domain;
-  sort_by_cell();
+  fold_periodic_images();
+  // Particles move a fraction of a cell per step, so the order of a sort stays good for
+  // many rebuilds; the rebuild count (checkpointed) keeps a resumed run on the same
+  // schedule.
+  if (counters_.rebuilds % kSortEvery == 0) sort_by_cell();
   f_.resize(n);
-  head_.assign(grid_.cell_count(), -1);
-  // Inserted in reverse so that each cell's list runs in slot order.
-  for (int i = n - 1; i >= 0; --i) {
-    f_[i] = Flight{p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], now_, p_.radius[i], -1, -1, 0, 0, 0};
-    cell_insert(i, grid_.index(grid_.column_of(p_.x[i]), grid_.row_of(p_.y[i])));
-  }
-  pred_.assign(n, Prediction{kNever, kNever, kNoPartner, 0, 0});
-
-  auto pair = [&](int i, int j) {
-    const Flight &a = f_[i], &b = f_[j];
-    const Vec2 r = dom.minimum_image(a.x - b.x, a.y - b.y);
-    const double t = pair_contact_time(r.x, r.y, a.vx - b.vx, a.vy - b.vy, a.r + b.r);
-    if (t < kNever) {
-      consider(i, j, now_ + t);
-      consider(j, i, now_ + t);
+  pred_.resize(n);
+  auto for_all = [&](const WorkerPool::Chunk& body) {
+    if (pool_) {
+      pool_->for_each_chunk(static_cast<std::size_t>(n), body);
+    } else {
+      body(0, static_cast<std::size_t>(n));
     }
   };
-  // Each unordered pair once: later entries of the same cell, then 4 forward cells.
-  static constexpr int kForward[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-  for (int i = 0; i < n; ++i) {
-    predict_wall(i, f_[i].x, f_[i].y);
-    predict_crossing(i);
-    for (int j = f_[i].next; j >= 0; j = f_[j].next) pair(i, j);
-    const int cell = f_[i].cell;
-    const int ix = grid_.column(cell), iy = grid_.row(cell);
-    for (const auto& d : kForward) {
-      const int jx = grid_.shifted_column(ix, d[0]);
-      const int jy = grid_.shifted_row(iy, d[1]);
-      if (jx < 0 || jy < 0) continue;
-      const int other = grid_.index(jx, jy);
-      if (other == cell) continue;
-      for (int j = head_[other]; j >= 0; j = f_[j].next) pair(i, j);
+  for_all([this](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const int ix = grid_.column_of(p_.x[i]), iy = grid_.row_of(p_.y[i]);
+      f_[i] = Flight{p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], now_, p_.radius[i], -1, grid_.index(ix, iy),
+                     static_cast<std::int16_t>(ix), static_cast<std::int16_t>(iy), 0};
     }
+  });
+  head_.assign(grid_.cell_count(), -1);
+  // Linked in reverse so that each cell's list runs in slot order.
+  for (int i = n - 1; i >= 0; --i) {
+    f_[i].next = head_[f_[i].cell];
+    head_[f_[i].cell] = i;
   }
-  std::vector<double> keys(n);
-  for (int i = 0; i < n; ++i) keys[i] = next_time(i);
-  heap_.build(keys);
+  // Every particle's first prediction from its whole neighbourhood: each writes only its
+  // own, so the threads share the loop and any split gives the same predictions.
+  auto predict_range = [this](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const int i = static_cast<int>(k);
+      const Flight& q = f_[i];
+      CellRef cells[9];
+      const int count = occupied_block(q.ix, q.iy, cells);
+      double best = kNever;
+      int partner = kNoPartner;
+      scan_cells(i, cells, count, q.x, q.y, best, partner);
+      pred_[i] = Prediction{best, kNever, partner, 0, 0};
+      predict_wall(i, q.x, q.y);
+      predict_crossing(i);
+    }
+  };
+  for_all(predict_range);
   needs_rebuild_ = false;
   ++counters_.rebuilds;
 }
@@ -138,6 +154,16 @@ EventDriver::CellRef EventDriver::neighbour(int ix, int iy, int dx, int dy) cons
 }
 
 int EventDriver::occupied_block(int ix, int iy, CellRef* out) const {
+  const int nx = grid_.nx();
+  if (ix > 0 && iy > 0 && ix < nx - 1 && iy < grid_.ny() - 1) {
+    // Inside the grid (most cells): nine neighbours at fixed offsets, no image shifts.
+    int count = 0;
+    const int centre = iy * nx + ix;
+    for (const int row : {centre - nx, centre, centre + nx})
+      for (const int cell : {row - 1, row, row + 1})
+        if (head_[cell] >= 0) out[count++] = {cell, 0.0, 0.0};
+    return count;
+  }
   const Axis* cols = &column_nb_[3 * ix];
   const Axis* rows = &row_nb_[3 * iy];
   int count = 0;
@@ -196,16 +222,21 @@ void EventDriver::scan_cells(int i, const CellRef* cells, int count, double xi, 
 }
 
 void EventDriver::predict_wall(int i, double xi, double yi) {
-  const Domain& dom = settings_.domain;
+  // The earliest of the reflecting sides first, then one comparison with the pair event.
   const Flight& q = f_[i];
-  if (dom.reflects(Side::left))
-    consider(i, kWallLeft, now_ + wall_contact_time(xi, q.vx, q.r, 0.0, false));
-  if (dom.reflects(Side::right))
-    consider(i, kWallRight, now_ + wall_contact_time(xi, q.vx, q.r, dom.width, true));
-  if (dom.reflects(Side::bottom))
-    consider(i, kWallBottom, now_ + wall_contact_time(yi, q.vy, q.r, 0.0, false));
-  if (dom.reflects(Side::top))
-    consider(i, kWallTop, now_ + wall_contact_time(yi, q.vy, q.r, dom.height, true));
+  double t = kNever;
+  int wall = kNoPartner;
+  auto earliest = [&](double tw, int code) {
+    if (tw < t) {
+      t = tw;
+      wall = code;
+    }
+  };
+  if (q.vx < 0.0 && reflects_[0]) earliest(wall_contact_time(xi, q.vx, q.r, 0.0, false), kWallLeft);
+  if (q.vx > 0.0 && reflects_[1]) earliest(wall_contact_time(xi, q.vx, q.r, width_, true), kWallRight);
+  if (q.vy < 0.0 && reflects_[2]) earliest(wall_contact_time(yi, q.vy, q.r, 0.0, false), kWallBottom);
+  if (q.vy > 0.0 && reflects_[3]) earliest(wall_contact_time(yi, q.vy, q.r, height_, true), kWallTop);
+  if (wall != kNoPartner) consider(i, wall, now_ + t);
 }
 
 void EventDriver::predict_crossing(int i) {
@@ -233,8 +264,21 @@ void EventDriver::predict_crossing(int i) {
   pred_[i].cross_time = t < kNever ? q.t + std::max(t, 0.0) : kNever;
 }
 
-void EventDriver::advance_to(double t_end) {
+void EventDriver::prepare(double t_end) {
   if (needs_rebuild_) rebuild();
+  // Only the events of this step are queued: a pass over the predictions, where a queue
+  // of every particle would sort keys that the next rebuild throws away.
+  const int n = static_cast<int>(p_.size());
+  keys_.resize(n);
+  for (int i = 0; i < n; ++i) keys_[i] = next_time(i);
+  heap_.build(keys_, t_end);
+  prepared_ = true;
+  prepared_for_ = t_end;
+}
+
+void EventDriver::process_events(double t_end) {
+  if (needs_rebuild_ || !prepared_ || prepared_for_ != t_end) prepare(t_end);
+  prepared_ = false;
   if (!p_.empty()) {
     const std::uint64_t cap = settings_.max_events_per_step;
     const std::uint64_t stall_cap = std::max<std::uint64_t>(100000, 20ULL * p_.size());
@@ -256,7 +300,6 @@ void EventDriver::advance_to(double t_end) {
       }
     }
   }
-  synchronize(t_end);
 }
 
 void EventDriver::handle_crossing(int i) {
@@ -281,7 +324,7 @@ void EventDriver::handle_crossing(int i) {
     iy = grid_.shifted_row(iy, -1);
   }
   cell_remove(i);
-  cell_insert(i, grid_.index(ix, iy));
+  cell_insert(i, ix, iy);
   predict_crossing(i);
 
   const int partner = pred_[i].partner;
@@ -389,13 +432,21 @@ void EventDriver::collide_with_wall(int a, int wall) {
 }
 
 void EventDriver::synchronize(double t) {
-  const int n = static_cast<int>(f_.size());
-  for (int i = 0; i < n; ++i) {
-    bring_to(i, t);
-    p_.x[i] = f_[i].x;
-    p_.y[i] = f_[i].y;
-    p_.vx[i] = f_[i].vx;
-    p_.vy[i] = f_[i].vy;
+  // Each particle on its own: the threads share the loop.
+  auto body = [this, t](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const int i = static_cast<int>(k);
+      bring_to(i, t);
+      p_.x[i] = f_[i].x;
+      p_.y[i] = f_[i].y;
+      p_.vx[i] = f_[i].vx;
+      p_.vy[i] = f_[i].vy;
+    }
+  };
+  if (pool_) {
+    pool_->for_each_chunk(f_.size(), body);
+  } else {
+    body(0, f_.size());
   }
   now_ = t;
 }
@@ -457,10 +508,8 @@ void EventDriver::restore(ByteReader& r) {
       ++listed;
     }
   if (listed != n) r.fail("the neighbour-cell lists", "some particles are on no list");
-  std::vector<double> keys(n);
-  for (int i = 0; i < n; ++i) keys[i] = next_time(i);
-  // The queue pops in (time, slot) order whatever its layout, so rebuilding it is exact.
-  heap_.build(keys);
+  // The queue is built from the predictions at the start of every advance: it pops in
+  // (time, slot) order whatever its layout, so a resumed run pops the same events.
 }
 
 }  // namespace riser

@@ -20,6 +20,7 @@
 #include "engine/domain.hpp"
 #include "engine/calendar_queue.hpp"
 #include "engine/particles.hpp"
+#include "engine/worker_pool.hpp"
 
 namespace riser {
 
@@ -56,9 +57,23 @@ class EventDriver {
   // removal): every prediction is void and is rebuilt on the next advance.
   void invalidate() { needs_rebuild_ = true; }
 
+  // Threads to share the rebuild's predictions with (not owned; null: none).
+  void set_worker_pool(WorkerPool* pool) { pool_ = pool; }
+
   // Processes every event up to t_end (s) in time order, then brings every particle to
   // t_end. Throws StepFailure instead of hanging.
-  void advance_to(double t_end);
+  void advance_to(double t_end) {
+    prepare(t_end);
+    process_events(t_end);
+    synchronize(t_end);
+  }
+  // advance_to in its three parts: prepare rebuilds the predictions if they are void
+  // (with the worker pool) and queues the events up to t_end; process_events runs them on
+  // the calling thread alone, so other work can share the step beside it; synchronize
+  // brings every particle to t and writes the particle arrays (with the pool).
+  void prepare(double t_end);
+  void process_events(double t_end);
+  void synchronize(double t);
 
   double now() const { return now_; }
   const EventCounters& counters() const { return counters_; }
@@ -98,6 +113,8 @@ class EventDriver {
   void scan_cells(int i, const CellRef* cells, int count, double xi, double yi, double& best,
                   int& partner) const;
   void sort_by_cell();
+  void fold_periodic_images();
+  static constexpr std::uint64_t kSortEvery = 16;  // rebuilds between sorts by cell
   void predict_wall(int i, double xi, double yi);
   void predict_crossing(int i);
   void consider(int i, int partner, double time);
@@ -117,7 +134,6 @@ class EventDriver {
   void handle_interaction(int i);
   void collide_pair(int a, int b);
   void collide_with_wall(int a, int wall);
-  void synchronize(double t);
   [[noreturn]] void fail(const std::string& why, int particle) const;
 
   // The hot state of one particle during free flight, one cache line: a prediction reads
@@ -135,13 +151,17 @@ class EventDriver {
   };
   static_assert(sizeof(Flight) == 64);
 
-  void cell_insert(int i, int cell);
+  void cell_insert(int i, int ix, int iy);
   void cell_remove(int i);
 
   ParticleArrays& p_;
   EventDriverSettings settings_;
   CellGrid grid_;  // geometry only; the lists live in Flight and head_
   CalendarQueue heap_;  // future-event list (EventHeap is its reference in tests)
+  std::vector<double> keys_;  // scratch for building heap_
+  bool prepared_ = false;     // heap_ holds the events up to prepared_for_, not yet run
+  double prepared_for_ = 0.0;
+  WorkerPool* pool_ = nullptr;  // shares the rebuild's predictions; null: the caller alone
   EventCounters counters_;
   double now_ = 0.0;
   bool needs_rebuild_ = true;
@@ -156,6 +176,8 @@ class EventDriver {
   };
   std::vector<Axis> column_nb_, row_nb_;
   void build_neighbour_tables();
+  bool reflects_[4] = {};  // per Side: a wall or an inflow, which reflect particles
+  double width_ = 0.0, height_ = 0.0;
   // What each particle expects next, indexed like ParticleArrays, together in one place
   // because an event reads all of it.
   struct Prediction {

@@ -350,23 +350,27 @@ GasStepReport GasSolver::correct_pressure(double dt, Field2D& us, Field2D& vs) {
     pcor(i, -1) = periodic_y() ? pcor(i, ny - 1) : (out[kBottom] ? -pcor(i, 0) : pcor(i, 0));
     pcor(i, ny) = periodic_y() ? pcor(i, 0) : (out[kTop] ? -pcor(i, ny - 1) : pcor(i, ny - 1));
   }
-  // Velocity correction on every face whose velocity is not prescribed.
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i <= nx; ++i) {
-      const bool boundary = !periodic_x() && (i == 0 || i == nx);
-      if (boundary && !(i == 0 ? out[kLeft] : out[kRight])) continue;
-      us(i, j) -= dt / rho_face_x(i, j) * (pcor(i, j) - pcor(i - 1, j)) / dx_;
+  // Velocity correction on every face whose velocity is not prescribed; each face on its
+  // own, so rows are shared among the threads.
+  for_rows(ny, [&](int row_begin, int row_end) {
+    for (int j = row_begin; j < row_end; ++j) {
+      for (int i = 0; i <= nx; ++i) {
+        const bool boundary = !periodic_x() && (i == 0 || i == nx);
+        if (boundary && !(i == 0 ? out[kLeft] : out[kRight])) continue;
+        us(i, j) -= dt / rho_face_x(i, j) * (pcor(i, j) - pcor(i - 1, j)) / dx_;
+      }
+      for (int i = 0; i < nx; ++i) p_(i, j) += pcor(i, j);
     }
-  }
-  for (int j = 0; j <= ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      const bool boundary = !periodic_y() && (j == 0 || j == ny);
-      if (boundary && !(j == 0 ? out[kBottom] : out[kTop])) continue;
-      vs(i, j) -= dt / rho_face_y(i, j) * (pcor(i, j) - pcor(i, j - 1)) / dy_;
+  });
+  for_rows(ny + 1, [&](int row_begin, int row_end) {
+    for (int j = row_begin; j < row_end; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const bool boundary = !periodic_y() && (j == 0 || j == ny);
+        if (boundary && !(j == 0 ? out[kBottom] : out[kTop])) continue;
+        vs(i, j) -= dt / rho_face_y(i, j) * (pcor(i, j) - pcor(i, j - 1)) / dy_;
+      }
     }
-  }
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) p_(i, j) += pcor(i, j);
+  });
   return rep;
 }
 

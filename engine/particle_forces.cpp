@@ -8,6 +8,9 @@ namespace riser {
 namespace {
 constexpr double kPi = std::numbers::pi;
 double sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+// x^p for x > 0 as exp(p ln x): a third of glibc's pow here, which rounds correctly where
+// the drag law needs no better than a few ulps (the relative error is about |p ln x| ulps).
+double positive_power(double x, double p) { return std::exp(p * std::log(x)); }
 }  // namespace
 
 double particle_reynolds(double eps, double slip_speed, double d, const GasState& gas) {
@@ -16,7 +19,7 @@ double particle_reynolds(double eps, double slip_speed, double d, const GasState
 
 double drag_coefficient(double re) {
   if (re <= 0.0) return 0.0;  // no slip: the force vanishes anyway
-  return re < 1000.0 ? 24.0 / re * (1.0 + 0.15 * std::pow(re, 0.687)) : 0.44;
+  return re < 1000.0 ? 24.0 / re * (1.0 + 0.15 * positive_power(re, 0.687)) : 0.44;
 }
 
 Vec2 drag_force(Vec2 slip, double eps, double d, const GasState& gas) {
@@ -24,7 +27,7 @@ Vec2 drag_force(Vec2 slip, double eps, double d, const GasState& gas) {
   if (w == 0.0) return {};
   const double re = particle_reynolds(eps, w, d, gas);
   return (0.125 * kPi * d * d * drag_coefficient(re) * gas.density_kg_m3 * w *
-          std::pow(eps, -2.7)) * slip;
+          positive_power(eps, -2.7)) * slip;
 }
 
 double shear_lift_coefficient(double re_p, double chi, double w, double d, const GasState& gas) {

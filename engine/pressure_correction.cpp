@@ -49,14 +49,17 @@ void PressureCorrection::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) 
     const double* xs = x.data() + js * nx_;
     const double* xn = x.data() + jn * nx_;
     const double* south_n = south_.data() + jn * nx_;
-    for (int i = 0; i < nx_; ++i) {
+    auto row_entry = [&](int i, int iw, int ie) {
       const int r = row0 + i;
-      const int iw = i > 0 ? i - 1 : nx_ - 1, ie = i + 1 < nx_ ? i + 1 : 0;
-      // Boundary couplings are zero in the stencil, so the wrapped indices only matter
-      // where the grid is periodic.
-      y[r] = diag_[r] * x[r] - west_[r] * x[row0 + iw] - west_[row0 + ie] * x[row0 + ie] - south_[r] * xs[i] -
+      return diag_[r] * x[r] - west_[r] * x[row0 + iw] - west_[row0 + ie] * x[row0 + ie] - south_[r] * xs[i] -
              south_n[i] * xn[i];
-    }
+    };
+    // Boundary couplings are zero in the stencil, so the wrapped indices of the first and
+    // last columns only matter where the grid is periodic; the columns between have no
+    // wrap and the loop over them vectorises.
+    y[row0] = row_entry(0, nx_ - 1, nx_ > 1 ? 1 : 0);
+    for (int i = 1; i + 1 < nx_; ++i) y[row0 + i] = row_entry(i, i - 1, i + 1);
+    if (nx_ > 1) y[row0 + nx_ - 1] = row_entry(nx_ - 1, nx_ - 2, 0);
   }
 }
 

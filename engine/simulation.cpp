@@ -1,6 +1,7 @@
 #include "engine/simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -100,11 +101,14 @@ Simulation::Simulation(const Scene& scene, ParticleArrays initial)
     feed_rng_ = Random(scene_.seed ^ 0x9e3779b97f4a7c15ULL);
   }
   for (std::uint64_t pid : particles_.id) next_id_ = std::max(next_id_, pid + 1);
-  // The gas phase and the coupling share their loops among threads; the event-driven
-  // particle stages run on one.
+  // The gas phase, the coupling and the event driver's rebuild of every prediction share
+  // their loops among threads; the events themselves run on one. Without gas or gravity
+  // nothing changes every velocity, the driver rarely rebuilds and one thread is enough.
   const int threads = scene_.engine.threads > 0 ? scene_.engine.threads : WorkerPool::automatic_threads();
-  pool_ = std::make_unique<WorkerPool>(scene_.gas.enabled ? threads : 1);
+  const bool rebuilds_every_step = scene_.gas.enabled || scene_.gravity_m_s2.x != 0.0 || scene_.gravity_m_s2.y != 0.0;
+  pool_ = std::make_unique<WorkerPool>(rebuilds_every_step ? threads : 1);
   if (gas_) gas_->set_worker_pool(pool_.get());
+  driver_.set_worker_pool(pool_.get());
   build_stages();
 }
 
@@ -218,7 +222,30 @@ void Simulation::build_stages() {
 
 void Simulation::step() {
   const double t_end = static_cast<double>(steps_ + 1) * scene_.dt_s;
+  // The reaction on the gas (gas_sources) needs only what gas_forces kept, and the free
+  // flight's events run on one thread: the two share the step side by side. Its seconds
+  // are the worker's, so the stage profile then adds up to more than the wall time.
+  int sources_slot = -1;
   for (const Stage& s : stages_) {
+    if (s.kind == StageKind::gas_sources) {
+      sources_slot = s.profile_slot;
+      continue;
+    }
+    if (s.kind == StageKind::free_flight && sources_slot >= 0) {
+      StageTimer timer(profile_, s.profile_slot);
+      driver_.prepare(t_end);
+      double sources_s = 0.0;
+      pool_->side_by_side([&] { driver_.process_events(t_end); },
+                          [&] {
+                            const auto start = std::chrono::steady_clock::now();
+                            return_gas_sources();
+                            sources_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                          });
+      driver_.synchronize(t_end);
+      profile_.add(sources_slot, sources_s);
+      sources_slot = -1;
+      continue;
+    }
     StageTimer timer(profile_, s.profile_slot);
     switch (s.kind) {
       case StageKind::void_fraction:
@@ -273,6 +300,7 @@ void Simulation::apply_gas_forces() {
   const double dt = scene_.dt_s;
   const ForceSpec& forces = scene_.forces;
   gas_weights_.resize(particles_.size());
+  gas_depth_.resize(particles_.size());
   drag_stiffness_.resize(particles_.size());
   // Each particle's force depends on its own state and the gas alone: the loop is shared
   // among the threads, each writing only its own particles.
@@ -302,6 +330,7 @@ void Simulation::apply_gas_forces() {
       particles_.vy[i] += dt * f.y / particles_.mass[i];
       gas_force_[i] = f;
       gas_weights_[i] = w;
+      gas_depth_[i] = d;
     }
   });
   check_drag_stability();
@@ -328,13 +357,13 @@ void Simulation::check_drag_stability() {
 
 void Simulation::return_gas_sources() {
   // MODEL.md 6: each particle's reaction on the nodes it was interpolated from, with the
-  // same weights (positions have not moved since gas_forces). Summed in particle order on
-  // one thread, so the sources do not depend on the number of threads.
+  // same weights, kept by gas_forces (the free flight beside may move and reorder the
+  // particles meanwhile). Summed in particle order on one thread, so the sources do not
+  // depend on the number of threads.
   GasSolver& gas = *gas_;
   gas.source_x().fill(0.0);
   gas.source_y().fill(0.0);
-  for (std::size_t i = 0; i < particles_.size(); ++i)
-    add_reaction(gas, gas_weights_[i], gas_force_[i], 2.0 * particles_.radius[i]);
+  for (std::size_t i = 0; i < gas_force_.size(); ++i) add_reaction(gas, gas_weights_[i], gas_force_[i], gas_depth_[i]);
 }
 
 void Simulation::remove_outflow() {

@@ -123,6 +123,7 @@ class Simulation {
   GasStepReport gas_report_;
   std::vector<Vec2> gas_force_;  // per slot, from gas_forces to gas_sources in one step
   std::vector<GasNodeWeights> gas_weights_;  // per slot, likewise
+  std::vector<double> gas_depth_;            // per slot, likewise: the slab depth d_p, m
   std::vector<double> drag_stiffness_;       // per slot: dt / tau of the drag update
   double max_drag_stiffness_ = 0.0;          // the largest seen by this process
   std::unique_ptr<WorkerPool> pool_;

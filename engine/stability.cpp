@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -77,12 +78,20 @@ std::optional<std::string> find_instability(const Simulation& sim) {
   const ParticleArrays& p = sim.particles();
   const Domain& d = sim.scene().domain;
   const double t = sim.time();
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  // One branch-free pass finds whether anything is wrong (comparisons fail on NaN, and
+  // |v| <= max fails on infinity too); only then the slow pass finds what.
+  const double margin = std::max(d.width, d.height);
+  const double big = std::numeric_limits<double>::max();
+  bool all_sound = true;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    all_sound &= (p.x[i] > -margin) & (p.x[i] < d.width + margin) & (p.y[i] > -margin) &
+                 (p.y[i] < d.height + margin) & (std::abs(p.vx[i]) <= big) & (std::abs(p.vy[i]) <= big) &
+                 (std::abs(p.omega[i]) <= big);
+  for (std::size_t i = 0; i < p.size() && !all_sound; ++i) {
     const bool finite = std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.vx[i]) &&
                         std::isfinite(p.vy[i]) && std::isfinite(p.omega[i]);
     // Outflow sides remove particles at the end of the step; anything far beyond the
     // domain has been flung there by a diverging force.
-    const double margin = std::max(d.width, d.height);
     const bool inside = p.x[i] > -margin && p.x[i] < d.width + margin && p.y[i] > -margin && p.y[i] < d.height + margin;
     if (!finite || !inside)
       return fmt::format("at t = {:g} s particle {} has position ({:g}, {:g}) m and velocity ({:g}, {:g}) m/s{}", t,
@@ -91,7 +100,12 @@ std::optional<std::string> find_instability(const Simulation& sim) {
   }
   if (const GasSolver* gas = sim.gas()) {
     const int nx = gas->grid().nx, ny = gas->grid().ny;
+    bool gas_sound = true;
     for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        gas_sound &= (gas->pressure()(i, j) > 0.0) & (gas->pressure()(i, j) <= big) &
+                     (std::abs(gas->u()(i, j)) <= big) & (std::abs(gas->v()(i, j)) <= big);
+    for (int j = 0; j < ny && !gas_sound; ++j)
       for (int i = 0; i < nx; ++i) {
         const double pr = gas->pressure()(i, j), u = gas->u()(i, j), v = gas->v()(i, j);
         if (!(pr > 0.0) || !std::isfinite(pr) || !std::isfinite(u) || !std::isfinite(v))

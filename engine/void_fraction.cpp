@@ -45,7 +45,7 @@ double disk_rectangle_overlap(double cx, double cy, double r, double x0, double 
 double void_fraction_3d(double eps_2d, PorosityModel model) {
   if (model == PorosityModel::two_d) return eps_2d;
   const double solid = std::clamp(1.0 - eps_2d, 0.0, 1.0);
-  return 1.0 - 2.0 / std::sqrt(std::numbers::pi * std::sqrt(3.0)) * std::pow(solid, 1.5);
+  return 1.0 - 2.0 / std::sqrt(std::numbers::pi * std::sqrt(3.0)) * solid * std::sqrt(solid);  // solid^1.5
 }
 
 }  // namespace riser

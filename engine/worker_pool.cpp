@@ -1,6 +1,7 @@
 #include "engine/worker_pool.hpp"
 
 #include <algorithm>
+#include <exception>
 
 namespace riser {
 
@@ -42,8 +43,32 @@ void WorkerPool::for_each_chunk(std::size_t n, const Chunk& body, std::size_t mi
     std::lock_guard lock(mutex_);
     wake_.notify_all();
   }
-  body(0, n / parts);
+  // The workers hold a pointer to body: a failure on the caller waits for them before it
+  // leaves (a step that fails, say, throws from the events beside a worker's task).
+  std::exception_ptr failure;
+  try {
+    body(0, n / parts);
+  } catch (...) {
+    failure = std::current_exception();
+  }
   while (pending_.load() != 0) std::this_thread::yield();
+  if (failure) std::rethrow_exception(failure);
+}
+
+void WorkerPool::side_by_side(const std::function<void()>& mine, const std::function<void()>& theirs) {
+  if (parts_ == 1) {
+    mine();
+    theirs();
+    return;
+  }
+  // One chunk per thread: the caller's is [0, 1), the first worker's [1, 2).
+  for_each_chunk(
+      parts_,
+      [&](std::size_t begin, std::size_t) {
+        if (begin == 0) mine();
+        if (begin == 1) theirs();
+      },
+      0);
 }
 
 bool WorkerPool::wait_for_work(std::uint64_t seen) {

@@ -36,6 +36,11 @@ class WorkerPool {
   // min_parallel run on the caller: handing them over costs more than they do.
   void for_each_chunk(std::size_t n, const Chunk& body, std::size_t min_parallel = 1024);
 
+  // Runs two independent tasks at once, `mine` on the caller and `theirs` on the first
+  // worker, and returns when both are done; with one thread, one after the other. The
+  // tasks must not touch the same data (and must not use the pool themselves).
+  void side_by_side(const std::function<void()>& mine, const std::function<void()>& theirs);
+
   // The number of threads "auto" means on this machine.
   static int automatic_threads();
 

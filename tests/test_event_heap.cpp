@@ -69,5 +69,44 @@ TEST(CalendarQueue, PopsInTheHeapsOrder) {
   }
 }
 
+// With a horizon the queue holds only the keys at or below it: it must pop those in the
+// heap's order, and report nothing (an infinite top) once only later keys are left, also
+// when updates move entries across the horizon in both directions.
+TEST(CalendarQueue, WithAHorizonPopsTheHeapsOrderUpToIt) {
+  std::mt19937_64 rng(11);
+  std::exponential_distribution<double> wait(1.0);
+  const double horizon = 2.0;
+  for (int n : {1, 7, 300, 4000}) {
+    std::vector<double> keys(n);
+    for (auto& k : keys) k = 3.0 * wait(rng);  // about half beyond the horizon
+    EventHeap heap;  // holds every key; the reference
+    CalendarQueue cal;
+    heap.build(keys);
+    cal.build(keys, horizon);
+    int popped = 0;
+    for (int step = 0; step < 20000; ++step) {
+      if (!(heap.top_key() <= horizon)) {
+        ASSERT_EQ(cal.top_key(), std::numeric_limits<double>::infinity()) << "n " << n;
+        break;
+      }
+      ASSERT_EQ(cal.top_key(), heap.top_key()) << "n " << n << " step " << step;
+      ASSERT_EQ(cal.top(), heap.top()) << "n " << n << " step " << step;
+      const double now = heap.top_key();
+      const int i = heap.top();
+      const double next = now + 0.5 * wait(rng);  // often across the horizon
+      heap.update(i, next);
+      cal.update(i, next);
+      ++popped;
+      if (step % 3 == 0) {  // another entry moved, from beyond the horizon back inside too
+        const int j = static_cast<int>(rng() % n);
+        const double k = now + 0.7 * wait(rng);
+        heap.update(j, k);
+        cal.update(j, k);
+      }
+    }
+    EXPECT_GT(popped, 0) << "n " << n;
+  }
+}
+
 }  // namespace
 }  // namespace riser

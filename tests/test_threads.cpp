@@ -3,7 +3,10 @@
 // alone and sums run in index order.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
+#include <stdexcept>
+#include <thread>
 
 #include "engine/run_recorder.hpp"
 #include "engine/scene_loader.hpp"
@@ -26,6 +29,39 @@ TEST(WorkerPool, EveryIndexRunsExactlyOnce) {
       for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(hits[i], 1) << threads << " threads, n = " << n << ", i = " << i;
     }
   }
+}
+
+TEST(WorkerPool, SideBySideRunsBothTasksAndOnlyOnce) {
+  for (int threads : {1, 2, 3}) {
+    WorkerPool pool(threads);
+    std::vector<int> mine(1000, 0), theirs(1000, 0);
+    for (int round = 0; round < 50; ++round)
+      pool.side_by_side([&] { for (int& v : mine) ++v; }, [&] { for (int& v : theirs) v += 2; });
+    for (int k = 0; k < 1000; ++k) {
+      ASSERT_EQ(mine[k], 50) << threads << " threads";
+      ASSERT_EQ(theirs[k], 100) << threads << " threads";
+    }
+  }
+}
+
+TEST(WorkerPool, AFailureOnTheCallerWaitsForTheWorkerAndReachesTheCaller) {
+  // The events of a failing step throw beside the worker's task: the pool must not leave
+  // while the worker still runs a task that lives on the caller's stack.
+  WorkerPool pool(2);
+  std::atomic<bool> worker_done{false};
+  EXPECT_THROW(pool.side_by_side([] { throw std::runtime_error("step failed"); },
+                                 [&] {
+                                   std::this_thread::sleep_for(std::chrono::milliseconds(20));
+                                   worker_done = true;
+                                 }),
+               std::runtime_error);
+  EXPECT_TRUE(worker_done.load());
+  // And the pool still works afterwards.
+  std::vector<int> hits(5000, 0);
+  pool.for_each_chunk(hits.size(), [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) ++hits[i];
+  });
+  for (int h : hits) ASSERT_EQ(h, 1);
 }
 
 TEST(Threads, ARiserGivesTheSameStateOnOneAndTwoThreads) {
