@@ -18,12 +18,12 @@ bool prescribed(const GasGridSpec& g, int side) {
   return k != GasBoundaryKind::periodic && k != GasBoundaryKind::outflow;
 }
 
-// Bilinear weights on a lattice of nodes at (x0 + a hx, y0 + b hy), a in [a_lo, a_hi],
-// b in [b_lo, b_hi]; indices beyond the range are folded onto its ends, or wrapped in a
-// periodic x (period n_wrap).
-NodeWeights lattice_weights(double x, double y, double x0, double y0, double hx, double hy,
-                            int a_lo, int a_hi, int b_lo, int b_hi, int n_wrap, int n_wrap_y) {
-  const double s = (x - x0) / hx, t = (y - y0) / hy;
+}  // namespace
+
+NodeWeights NodeLattice::weights(double x, double y) const {
+  // Bilinear weights on the lattice; indices beyond its range are folded onto its ends, or
+  // wrapped on a periodic axis.
+  const double s = (x - x0) * inv_hx, t = (y - y0) * inv_hy;
   const int a = static_cast<int>(std::floor(s)), b = static_cast<int>(std::floor(t));
   const double fs = std::clamp(s - a, 0.0, 1.0), ft = std::clamp(t - b, 0.0, 1.0);
   auto fold = [](int k, int lo, int hi, int wrap) {
@@ -31,8 +31,8 @@ NodeWeights lattice_weights(double x, double y, double x0, double y0, double hx,
     return std::clamp(k, lo, hi);
   };
   // Two columns and two rows, folded once each, make the four nodes.
-  const int a0 = fold(a, a_lo, a_hi, n_wrap), a1 = fold(a + 1, a_lo, a_hi, n_wrap);
-  const int b0 = fold(b, b_lo, b_hi, n_wrap_y), b1 = fold(b + 1, b_lo, b_hi, n_wrap_y);
+  const int a0 = fold(a, a_lo, a_hi, wrap_a), a1 = fold(a + 1, a_lo, a_hi, wrap_a);
+  const int b0 = fold(b, b_lo, b_hi, wrap_b), b1 = fold(b + 1, b_lo, b_hi, wrap_b);
   NodeWeights nw;
   nw.i = {a0, a1, a0, a1};
   nw.j = {b0, b0, b1, b1};
@@ -40,28 +40,25 @@ NodeWeights lattice_weights(double x, double y, double x0, double y0, double hx,
   return nw;
 }
 
-}  // namespace
-
-NodeWeights u_node_weights(const GasGridSpec& g, double x, double y) {
-  const double dx = g.width_m / g.nx, dy = g.height_m / g.ny;
-  const int lo = prescribed(g, 0) && g.nx > 1 ? 1 : 0;
-  const int hi = prescribed(g, 1) && g.nx > 1 ? g.nx - 1 : g.nx;
-  const bool periodic_y = g.sides[2].kind == GasBoundaryKind::periodic;
-  return lattice_weights(x, y, 0.0, 0.5 * dy, dx, dy, lo, hi, 0, g.ny - 1, periodic_x(g) ? g.nx : 0,
-                         periodic_y ? g.ny : 0);
-}
-
-NodeWeights v_node_weights(const GasGridSpec& g, double x, double y) {
+GasNodeLattices::GasNodeLattices(const GasGridSpec& g) {
   const double dx = g.width_m / g.nx, dy = g.height_m / g.ny;
   const bool periodic_y = g.sides[2].kind == GasBoundaryKind::periodic;
-  const int lo = prescribed(g, 2) && g.ny > 1 ? 1 : 0;
-  const int hi = prescribed(g, 3) && g.ny > 1 ? g.ny - 1 : g.ny;
-  return lattice_weights(x, y, 0.5 * dx, 0.0, dx, dy, 0, g.nx - 1, lo, hi, periodic_x(g) ? g.nx : 0,
-                         periodic_y ? g.ny : 0);
+  const int wrap_x = periodic_x(g) ? g.nx : 0, wrap_y = periodic_y ? g.ny : 0;
+  u = {0.0, 0.5 * dy, 1.0 / dx, 1.0 / dy,
+       prescribed(g, 0) && g.nx > 1 ? 1 : 0, prescribed(g, 1) && g.nx > 1 ? g.nx - 1 : g.nx,
+       0, g.ny - 1, wrap_x, wrap_y};
+  v = {0.5 * dx, 0.0, 1.0 / dx, 1.0 / dy,
+       0, g.nx - 1,
+       prescribed(g, 2) && g.ny > 1 ? 1 : 0, prescribed(g, 3) && g.ny > 1 ? g.ny - 1 : g.ny,
+       wrap_x, wrap_y};
 }
+
+NodeWeights u_node_weights(const GasGridSpec& g, double x, double y) { return GasNodeLattices(g).u.weights(x, y); }
+
+NodeWeights v_node_weights(const GasGridSpec& g, double x, double y) { return GasNodeLattices(g).v.weights(x, y); }
 
 GasNodeWeights gas_node_weights(const GasGridSpec& grid, double x, double y) {
-  return {u_node_weights(grid, x, y), v_node_weights(grid, x, y)};
+  return gas_node_weights(GasNodeLattices(grid), x, y);
 }
 
 Vec2 interpolate_gas_velocity(const GasSolver& gas, const GasNodeWeights& w) {

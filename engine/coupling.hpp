@@ -23,7 +23,22 @@ struct NodeWeights {
   std::array<double, 4> w{};
 };
 
-// u nodes sit at (i dx, (j + 1/2) dy), v nodes at ((i + 1/2) dx, j dy).
+// A lattice of nodes at (x0 + a hx, y0 + b hy), a in [a_lo, a_hi], b in [b_lo, b_hi],
+// wrapped with period wrap_a (wrap_b) where the axis is periodic (0: not).
+struct NodeLattice {
+  double x0, y0, inv_hx, inv_hy;
+  int a_lo, a_hi, b_lo, b_hi, wrap_a, wrap_b;
+  NodeWeights weights(double x, double y) const;
+};
+
+// The two staggered lattices of a grid: u nodes at (i dx, (j + 1/2) dy), v nodes at
+// ((i + 1/2) dx, j dy). Built once for a loop over particles: their constants cost
+// divisions and boundary lookups that one particle's weights need not repeat.
+struct GasNodeLattices {
+  explicit GasNodeLattices(const GasGridSpec& grid);
+  NodeLattice u, v;
+};
+
 NodeWeights u_node_weights(const GasGridSpec& grid, double x, double y);
 NodeWeights v_node_weights(const GasGridSpec& grid, double x, double y);
 
@@ -32,6 +47,9 @@ NodeWeights v_node_weights(const GasGridSpec& grid, double x, double y);
 struct GasNodeWeights {
   NodeWeights u, v;
 };
+inline GasNodeWeights gas_node_weights(const GasNodeLattices& lattices, double x, double y) {
+  return {lattices.u.weights(x, y), lattices.v.weights(x, y)};
+}
 GasNodeWeights gas_node_weights(const GasGridSpec& grid, double x, double y);
 
 // The gas velocity at (x, y).

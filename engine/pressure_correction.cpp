@@ -13,7 +13,7 @@ namespace {
 
 // Beyond this many preconditioned iterations the factor is renewed for the next step; if
 // even kMaxStaleIterations do not reach the tolerance it is renewed at once.
-constexpr int kRefactoriseAfter = 5;
+constexpr int kRefactoriseAfter = 4;
 constexpr int kMaxStaleIterations = 8;
 
 }  // namespace

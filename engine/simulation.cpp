@@ -302,15 +302,17 @@ void Simulation::apply_gas_forces() {
   gas_weights_.resize(particles_.size());
   gas_depth_.resize(particles_.size());
   drag_stiffness_.resize(particles_.size());
+  const GasNodeLattices lattices(gas.grid());
+  const double inv_dx = 1.0 / gas.dx(), inv_dy = 1.0 / gas.dy();
   // Each particle's force depends on its own state and the gas alone: the loop is shared
   // among the threads, each writing only its own particles.
   pool_->for_each_chunk(particles_.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       const double x = particles_.x[i], y = particles_.y[i];
-      const int ci = std::clamp(static_cast<int>(std::floor(x / gas.dx())), 0, nx - 1);
-      const int cj = std::clamp(static_cast<int>(std::floor(y / gas.dy())), 0, ny - 1);
+      const int ci = std::clamp(static_cast<int>(std::floor(x * inv_dx)), 0, nx - 1);
+      const int cj = std::clamp(static_cast<int>(std::floor(y * inv_dy)), 0, ny - 1);
       const double d = 2.0 * particles_.radius[i], e = eps(ci, cj);
-      const GasNodeWeights w = gas_node_weights(gas.grid(), x, y);
+    const GasNodeWeights w = gas_node_weights(lattices, x, y);
       const Vec2 slip = interpolate_gas_velocity(gas, w) - Vec2{particles_.vx[i], particles_.vy[i]};
       Vec2 f = forces.drag ? drag_force(slip, e, d, state) : Vec2{};
       // dt / tau of the explicit drag update, tau = m |w| / |F_drag| (engine/stability.hpp).
@@ -326,8 +328,9 @@ void Simulation::apply_gas_forces() {
         if (forces.fluid_torque)
           particles_.omega[i] += dt * fluid_torque(omega_r, d, state) / particles_.inertia[i];
       }
-      particles_.vx[i] += dt * f.x / particles_.mass[i];
-      particles_.vy[i] += dt * f.y / particles_.mass[i];
+      const double dt_over_m = dt / particles_.mass[i];
+      particles_.vx[i] += dt_over_m * f.x;
+      particles_.vy[i] += dt_over_m * f.y;
       gas_force_[i] = f;
       gas_weights_[i] = w;
       gas_depth_[i] = d;

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+
+#include <cmath>
 #include <numbers>
 #include <random>
 
@@ -70,10 +73,12 @@ TEST(Coupling, MomentumGivenToTheGasEqualsMomentumTakenFromParticles) {
   std::uniform_real_distribution<double> ux(0.0, 0.08), uy(0.0, 0.2), uf(-1e-5, 1e-5);
   const double depth = 5e-4;
   Vec2 total;
+  double magnitude = 0.0;  // the sum of |F|, which bounds the round-off of every sum here
   for (int k = 0; k < 5000; ++k) {
     const Vec2 f{uf(rng), uf(rng)};
     add_reaction(gas, ux(rng), uy(rng), f, depth);
     total += f;
+    magnitude += std::abs(f.x) + std::abs(f.y);
   }
   const double volume = gas.dx() * gas.dy() * depth;
   double sx = 0.0, sy = 0.0;
@@ -81,8 +86,11 @@ TEST(Coupling, MomentumGivenToTheGasEqualsMomentumTakenFromParticles) {
     for (int i = 0; i <= 16; ++i) sx += gas.source_x()(i, j) * volume;
   for (int j = 0; j <= 40; ++j)
     for (int i = 0; i < 16; ++i) sy += gas.source_y()(i, j) * volume;
-  EXPECT_NEAR(sx, -total.x, 1e-18);
-  EXPECT_NEAR(sy, -total.y, 1e-18);
+  // Equal to round-off: a few ulps of the summed magnitudes (the weights, the division by
+  // the cell volume and the sums each round once).
+  const double round_off = 8.0 * std::numeric_limits<double>::epsilon() * magnitude;
+  EXPECT_NEAR(sx, -total.x, round_off);
+  EXPECT_NEAR(sy, -total.y, round_off);
   // Nothing lands on faces whose velocity the solver prescribes (side walls, the inlet),
   // where it would be lost to the gas; the outlet face is solved, so it may take a share.
   for (int j = 0; j < 40; ++j) {
