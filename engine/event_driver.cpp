@@ -87,8 +87,10 @@ void EventDriver::sort_by_cell() {
   p_.permute(order);
 }
 
-void EventDriver::rebuild() {
+void EventDriver::rebuild(double horizon, bool prune) {
   const int n = static_cast<int>(p_.size());
+  velocities_changed_ = false;
+  pruned_ = prune;
   fold_periodic_images();
   // Particles move a fraction of a cell per step, so the order of a sort stays good for
   // many rebuilds; the rebuild count (checkpointed) keeps a resumed run on the same
@@ -116,14 +118,25 @@ void EventDriver::rebuild() {
     f_[i].next = head_[f_[i].cell];
     head_[f_[i].cell] = i;
   }
+  if (prune) {
+    // Only occupied cells are ever asked for their speed, so only theirs are reset.
+    cell_speed_.resize(grid_.cell_count());
+    largest_radius_ = 0.0;
+    for (const Flight& q : f_) {
+      cell_speed_[q.cell] = 0.0;
+      largest_radius_ = std::max(largest_radius_, q.r);
+    }
+    for (const Flight& q : f_)
+      cell_speed_[q.cell] = std::max(cell_speed_[q.cell], std::sqrt(q.vx * q.vx + q.vy * q.vy));
+  }
   // Every particle's first prediction from its whole neighbourhood: each writes only its
   // own, so the threads share the loop and any split gives the same predictions.
-  auto predict_range = [this](std::size_t begin, std::size_t end) {
+  auto predict_range = [this, horizon, prune](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
       const int i = static_cast<int>(k);
       const Flight& q = f_[i];
       CellRef cells[9];
-      const int count = occupied_block(q.ix, q.iy, cells);
+      const int count = prune ? reachable_block(q, horizon, cells) : occupied_block(q.ix, q.iy, cells);
       double best = kNever;
       int partner = kNoPartner;
       scan_cells(i, cells, count, q.x, q.y, best, partner);
@@ -173,6 +186,37 @@ int EventDriver::occupied_block(int ix, int iy, CellRef* out) const {
       if (cols[c].index < 0) continue;
       const int cell = rows[r].index + cols[c].index;
       if (head_[cell] >= 0) out[count++] = {cell, cols[c].shift, rows[r].shift};
+    }
+  }
+  return count;
+}
+
+int EventDriver::reachable_block(const Flight& q, double horizon, CellRef* out) const {
+  // A particle j of a neighbour cell lies beyond the edge that cell shares with q's
+  // (across both edges for a corner cell), so their distance is at least q's gap to that
+  // edge (the larger gap, for a corner). Going straight they close it at no more than
+  // |v_q| + the cell's fastest speed, and touch at r_q + r_j <= r_q + the largest radius.
+  // A cell whose gap exceeds that reach by the horizon cannot hold q's next event before
+  // it. The tolerance covers the round-off of the cell assignment.
+  const double w = grid_.cell_width(), h = grid_.cell_height();
+  const double gap_x[3] = {q.x - q.ix * w, 0.0, (q.ix + 1) * w - q.x};
+  const double gap_y[3] = {q.y - q.iy * h, 0.0, (q.iy + 1) * h - q.y};
+  const double time = std::max(horizon - now_, 0.0);
+  const double speed = std::sqrt(q.vx * q.vx + q.vy * q.vy);
+  const double contact = q.r + largest_radius_;
+  const double slack = 1e-9 * (w + h);
+  const Axis* cols = &column_nb_[3 * q.ix];
+  const Axis* rows = &row_nb_[3 * q.iy];
+  int count = 0;
+  for (int r = 0; r < 3; ++r) {
+    if (rows[r].index < 0) continue;
+    for (int c = 0; c < 3; ++c) {
+      if (cols[c].index < 0) continue;
+      const int cell = rows[r].index + cols[c].index;
+      if (head_[cell] < 0) continue;
+      const double gap = std::max(gap_x[c], gap_y[r]);
+      if (gap > contact + (speed + cell_speed_[cell]) * time + slack) continue;
+      out[count++] = {cell, cols[c].shift, rows[r].shift};
     }
   }
   return count;
@@ -265,7 +309,9 @@ void EventDriver::predict_crossing(int i) {
 }
 
 void EventDriver::prepare(double t_end) {
-  if (needs_rebuild_) rebuild();
+  // Predictions pruned to the last step's end hold no further: rebuild them.
+  if (pruned_) needs_rebuild_ = true;
+  if (needs_rebuild_) rebuild(t_end, velocities_changed_ && settings_.prune_rebuilds);
   // Only the events of this step are queued: a pass over the predictions, where a queue
   // of every particle would sort keys that the next rebuild throws away.
   const int n = static_cast<int>(p_.size());
@@ -469,8 +515,11 @@ void EventDriver::save(ByteWriter& w) const {
   w.tag("driver");
   w.put(counters_);
   w.put(now_);
-  w.put<std::uint8_t>(needs_rebuild_ ? 1 : 0);
-  if (needs_rebuild_) return;
+  // 0: the predictions follow; 1: the next advance rebuilds them; 2: and prunes them,
+  // because the velocities were changed from outside (as after a step's forces).
+  const bool rebuild_next = needs_rebuild_ || pruned_;
+  w.put<std::uint8_t>(!rebuild_next ? 0 : (velocities_changed_ ? 2 : 1));
+  if (rebuild_next) return;
   w.put_vector(f_);
   w.put_vector(head_);
   w.put_vector(pred_);
@@ -480,7 +529,10 @@ void EventDriver::restore(ByteReader& r) {
   r.expect_tag("driver");
   counters_ = r.get<EventCounters>("the event counters");
   now_ = r.get<double>("the event clock");
-  needs_rebuild_ = r.get<std::uint8_t>("the rebuild flag") != 0;
+  const std::uint8_t rebuild_flag = r.get<std::uint8_t>("the rebuild flag");
+  needs_rebuild_ = rebuild_flag != 0;
+  velocities_changed_ = rebuild_flag == 2;
+  pruned_ = false;
   if (needs_rebuild_) return;
   f_ = r.get_vector<Flight>("the flight records");
   head_ = r.get_vector<int>("the neighbour-cell lists");

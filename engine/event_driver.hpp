@@ -38,6 +38,7 @@ struct EventDriverSettings {
   double cell_size_m = 0.0;  // neighbour-cell side; must be >= the largest diameter
   bool spin = true;          // false: no friction anywhere, spins never change
   std::uint64_t max_events_per_step = 0;  // hard cap on events inside one advance_to
+  bool prune_rebuilds = true;  // see EngineSpec::prune_rebuilds
 };
 
 struct EventCounters {
@@ -55,7 +56,10 @@ class EventDriver {
 
   // Particle velocities or the particle set changed outside the driver (forces, feed,
   // removal): every prediction is void and is rebuilt on the next advance.
-  void invalidate() { needs_rebuild_ = true; }
+  void invalidate() {
+    needs_rebuild_ = true;
+    velocities_changed_ = true;
+  }
 
   // Threads to share the rebuild's predictions with (not owned; null: none).
   void set_worker_pool(WorkerPool* pool) { pool_ = pool; }
@@ -97,7 +101,10 @@ class EventDriver {
   static constexpr int kWallLeft = -1, kWallRight = -2, kWallBottom = -3, kWallTop = -4;
   static constexpr int kNoPartner = -5;
 
-  void rebuild();
+  // Every prediction anew at now_. With prune (the velocities were changed from outside,
+  // and will be again), only events up to horizon are predicted exactly: cells out of
+  // reach within it are not searched, and the next advance rebuilds.
+  void rebuild(double horizon, bool prune);
   void predict(int i);                 // full prediction for i at now_
   // A neighbour cell and the periodic image shift that brings its particles next to i.
   struct CellRef {
@@ -152,6 +159,9 @@ class EventDriver {
   static_assert(sizeof(Flight) == 64);
 
   void cell_insert(int i, int ix, int iy);
+  // The occupied cells of the 3 x 3 block around q's cell that q can reach before the
+  // horizon, going straight (the neighbour's fastest particle coming straight at it).
+  int reachable_block(const Flight& q, double horizon, CellRef* out) const;
   void cell_remove(int i);
 
   ParticleArrays& p_;
@@ -165,6 +175,10 @@ class EventDriver {
   EventCounters counters_;
   double now_ = 0.0;
   bool needs_rebuild_ = true;
+  bool velocities_changed_ = false;  // by invalidate(), since the last rebuild
+  bool pruned_ = false;  // the predictions hold only up to the last step's end
+  double largest_radius_ = 0.0;      // m, at the last rebuild
+  std::vector<double> cell_speed_;   // fastest particle of each occupied cell, m/s
 
   std::vector<Flight> f_;
   std::vector<int> head_;  // first particle of each cell, -1 if empty

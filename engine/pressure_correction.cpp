@@ -11,8 +11,11 @@
 namespace riser {
 namespace {
 
-// Beyond this many preconditioned iterations the factor is renewed for the next step; if
-// even kMaxStaleIterations do not reach the tolerance it is renewed at once.
+// After a solve of this many preconditioned iterations the factor is renewed for the next
+// step; if even kMaxStaleIterations do not reach the tolerance it is renewed at once. On
+// the riser 4 beats 5 and 3 (docs/performance.md): the iterations go from 2 to 3 within
+// a few steps of a renewal and stay at 3 for tens of steps, while a factorisation costs
+// about six solves.
 constexpr int kRefactoriseAfter = 4;
 constexpr int kMaxStaleIterations = 8;
 

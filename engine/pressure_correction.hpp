@@ -4,8 +4,8 @@
 //
 // The operator changes a little every step (it carries the void fraction), but a
 // factorisation of last step's operator is an excellent preconditioner for this step's:
-// conjugate gradients preconditioned with it converge in one or two iterations, each a
-// pair of triangular solves, against a factorisation that costs about five. The factor is
+// conjugate gradients preconditioned with it converge in two to four iterations, each a
+// pair of triangular solves, against a factorisation that costs about six. The factor is
 // renewed when the iterations grow (docs/performance.md).
 #include <Eigen/Core>
 #include <cstdint>

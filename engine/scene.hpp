@@ -55,6 +55,10 @@ struct EngineSpec {
   double cell_size_m = 0.0;               // 0 = automatic
   std::uint64_t max_events_per_step = 0;  // 0 = automatic
   int threads = 0;                        // 0 = automatic; results do not depend on it
+  // After forces change every velocity, predict only the events within the step (they are
+  // all the step runs). No key in a scene file: results do not depend on it, and the tests
+  // check that.
+  bool prune_rebuilds = true;
 };
 
 // The gas phase (MODEL.md 5). Without it particles move through vacuum, as in issue 2.

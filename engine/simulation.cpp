@@ -62,6 +62,7 @@ EventDriverSettings Simulation::driver_settings(const Scene& scene, const Partic
   d.wall = scene.wall_collision;
   d.remedy = scene.remedy;
   d.spin = spins_can_change(scene);
+  d.prune_rebuilds = scene.engine.prune_rebuilds;
   const double dmax = largest_diameter(p, scene.particles.diameter_m);
   double nu = 0.0;
   for (double r : p.radius) nu += std::numbers::pi * r * r;

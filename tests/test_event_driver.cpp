@@ -189,6 +189,35 @@ TEST(EventDriver, SameSceneAndSeedGiveIdenticalResults) {
   EXPECT_NE(particles_csv(a.particles()), particles_csv(c.particles()));
 }
 
+TEST(EventDriver, PredictingOnlyWithinTheStepChangesNothing) {
+  // Gravity changes every velocity every step, so each rebuild predicts only what can
+  // happen before the step ends. Everything the step runs is predicted exactly either
+  // way: the runs must agree bit for bit, collisions, walls and crossings alike.
+  Scene s = test::walled_box(0.01, 0.01);
+  test::random_gas(s, 0.2, 100.0);
+  s.gravity_m_s2 = {0.0, -9.81};
+  s.particle_collision = {0.9, 0.28, 0.0};
+  s.wall_collision = {0.8, 0.3, 0.0};
+  // Cells of 4 d and steps in which a particle flies up to about 2 d (10 m/s): some
+  // neighbour cells are out of reach and some are not, and a reach that left out the
+  // speeds misses collisions here.
+  s.engine.cell_size_m = 4.0 * s.particles.diameter_m;
+  s.dt_s = 1e-4;
+  Simulation pruned(s);
+  s.engine.prune_rebuilds = false;
+  Simulation full(s);
+  for (int k = 0; k < 300; ++k) {
+    pruned.step();
+    full.step();
+  }
+  EXPECT_GT(full.event_counters().collisions_pp, 300u);
+  EXPECT_GT(full.event_counters().collisions_pw, 10u);
+  EXPECT_EQ(pruned.event_counters().collisions_pp, full.event_counters().collisions_pp);
+  EXPECT_EQ(pruned.event_counters().collisions_pw, full.event_counters().collisions_pw);
+  EXPECT_EQ(pruned.event_counters().cell_crossings, full.event_counters().cell_crossings);
+  EXPECT_EQ(particles_csv(pruned.particles()), particles_csv(full.particles()));
+}
+
 TEST(EventDriver, NeighbourCellSizeDoesNotChangeTheResult) {
   // Within the horizon where round-off stays small, any legal cell size gives the same
   // trajectories.
