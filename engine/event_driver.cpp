@@ -62,6 +62,14 @@ void EventDriver::cell_remove(int i) {
   *link = f_[i].next;
 }
 
+void EventDriver::for_each_particle(const WorkerPool::Chunk& body) {
+  if (pool_) {
+    pool_->for_each_chunk(f_.size(), body);
+  } else {
+    body(0, f_.size());
+  }
+}
+
 void EventDriver::fold_periodic_images() {
   // Periodic images are folded back here, where no prediction depends on them yet.
   const Domain& dom = settings_.domain;
@@ -98,14 +106,7 @@ void EventDriver::rebuild(double horizon, bool prune) {
   if (counters_.rebuilds % kSortEvery == 0) sort_by_cell();
   f_.resize(n);
   pred_.resize(n);
-  auto for_all = [&](const WorkerPool::Chunk& body) {
-    if (pool_) {
-      pool_->for_each_chunk(static_cast<std::size_t>(n), body);
-    } else {
-      body(0, static_cast<std::size_t>(n));
-    }
-  };
-  for_all([this](std::size_t begin, std::size_t end) {
+  for_each_particle([this](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       const int ix = grid_.column_of(p_.x[i]), iy = grid_.row_of(p_.y[i]);
       f_[i] = Flight{p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], now_, p_.radius[i], -1, grid_.index(ix, iy),
@@ -145,7 +146,7 @@ void EventDriver::rebuild(double horizon, bool prune) {
       predict_crossing(i);
     }
   };
-  for_all(predict_range);
+  for_each_particle(predict_range);
   needs_rebuild_ = false;
   ++counters_.rebuilds;
 }
@@ -177,18 +178,7 @@ int EventDriver::occupied_block(int ix, int iy, CellRef* out) const {
         if (head_[cell] >= 0) out[count++] = {cell, 0.0, 0.0};
     return count;
   }
-  const Axis* cols = &column_nb_[3 * ix];
-  const Axis* rows = &row_nb_[3 * iy];
-  int count = 0;
-  for (int r = 0; r < 3; ++r) {
-    if (rows[r].index < 0) continue;
-    for (int c = 0; c < 3; ++c) {
-      if (cols[c].index < 0) continue;
-      const int cell = rows[r].index + cols[c].index;
-      if (head_[cell] >= 0) out[count++] = {cell, cols[c].shift, rows[r].shift};
-    }
-  }
-  return count;
+  return block_cells(ix, iy, out, [](int, int, int) { return true; });
 }
 
 int EventDriver::reachable_block(const Flight& q, double horizon, CellRef* out) const {
@@ -205,21 +195,9 @@ int EventDriver::reachable_block(const Flight& q, double horizon, CellRef* out) 
   const double speed = std::sqrt(q.vx * q.vx + q.vy * q.vy);
   const double contact = q.r + largest_radius_;
   const double slack = 1e-9 * (w + h);
-  const Axis* cols = &column_nb_[3 * q.ix];
-  const Axis* rows = &row_nb_[3 * q.iy];
-  int count = 0;
-  for (int r = 0; r < 3; ++r) {
-    if (rows[r].index < 0) continue;
-    for (int c = 0; c < 3; ++c) {
-      if (cols[c].index < 0) continue;
-      const int cell = rows[r].index + cols[c].index;
-      if (head_[cell] < 0) continue;
-      const double gap = std::max(gap_x[c], gap_y[r]);
-      if (gap > contact + (speed + cell_speed_[cell]) * time + slack) continue;
-      out[count++] = {cell, cols[c].shift, rows[r].shift};
-    }
-  }
-  return count;
+  return block_cells(q.ix, q.iy, out, [&](int cell, int c, int r) {
+    return std::max(gap_x[c], gap_y[r]) <= contact + (speed + cell_speed_[cell]) * time + slack;
+  });
 }
 
 void EventDriver::predict(int i) {
@@ -489,11 +467,7 @@ void EventDriver::synchronize(double t) {
       p_.vy[i] = f_[i].vy;
     }
   };
-  if (pool_) {
-    pool_->for_each_chunk(f_.size(), body);
-  } else {
-    body(0, f_.size());
-  }
+  for_each_particle(body);
   now_ = t;
 }
 

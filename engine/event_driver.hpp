@@ -115,6 +115,25 @@ class EventDriver {
   CellRef neighbour(int ix, int iy, int dx, int dy) const;
   // The occupied cells of the 3 x 3 block around (ix, iy); returns how many.
   int occupied_block(int ix, int iy, CellRef* out) const;
+  // The occupied cells of that block for which keep(cell, column 0-2, row 0-2) holds, in
+  // row-major order.
+  template <class Keep>
+  int block_cells(int ix, int iy, CellRef* out, Keep&& keep) const {
+    const Axis* cols = &column_nb_[3 * ix];
+    const Axis* rows = &row_nb_[3 * iy];
+    int count = 0;
+    for (int r = 0; r < 3; ++r) {
+      if (rows[r].index < 0) continue;
+      for (int c = 0; c < 3; ++c) {
+        if (cols[c].index < 0) continue;
+        const int cell = rows[r].index + cols[c].index;
+        if (head_[cell] >= 0 && keep(cell, c, r)) out[count++] = {cell, cols[c].shift, rows[r].shift};
+      }
+    }
+    return count;
+  }
+  // Runs body over the slots [0, f_.size()), shared with the pool when there is one.
+  void for_each_particle(const WorkerPool::Chunk& body);
   // Earliest contact of i (at xi, yi now) with the particles of the given cells,
   // improving on (best, partner).
   void scan_cells(int i, const CellRef* cells, int count, double xi, double yi, double& best,

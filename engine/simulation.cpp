@@ -210,43 +210,26 @@ void Simulation::build_stages() {
     add(StageKind::gas_solve, "gas_solve");
   }
   // Interpolation, the forces of the gas and their reaction: MODEL.md 3 step 2 with step 1's gas.
-  if (gas_ && (scene_.forces.drag || scene_.forces.needs_gradients())) {
-    add(StageKind::gas_forces, "gas_forces");
-    if (scene_.forces.two_way) add(StageKind::gas_sources, "gas_sources");
-  }
+  const bool sources = gas_ && (scene_.forces.drag || scene_.forces.needs_gradients()) && scene_.forces.two_way;
+  if (gas_ && (scene_.forces.drag || scene_.forces.needs_gradients())) add(StageKind::gas_forces, "gas_forces");
   if (scene_.gravity_m_s2.x != 0.0 || scene_.gravity_m_s2.y != 0.0)
     add(StageKind::external_forces, "external_forces");
-  add(StageKind::free_flight, "free_flight");
+  if (sources) {
+    // The reaction on the gas needs only what gas_forces kept, and the free flight's
+    // events run on one thread: the two share the step side by side (its seconds are the
+    // worker's, so the profile then adds up to more than the wall time).
+    stages_.push_back({StageKind::free_flight_beside_sources, profile_.add_stage("free_flight"),
+                       profile_.add_stage("gas_sources")});
+  } else {
+    add(StageKind::free_flight, "free_flight");
+  }
   if (scene_.domain.has_outflow()) add(StageKind::outflow, "outflow");
   if (feed_rate_ > 0.0) add(StageKind::feed, "feed");
 }
 
 void Simulation::step() {
   const double t_end = static_cast<double>(steps_ + 1) * scene_.dt_s;
-  // The reaction on the gas (gas_sources) needs only what gas_forces kept, and the free
-  // flight's events run on one thread: the two share the step side by side. Its seconds
-  // are the worker's, so the stage profile then adds up to more than the wall time.
-  int sources_slot = -1;
   for (const Stage& s : stages_) {
-    if (s.kind == StageKind::gas_sources) {
-      sources_slot = s.profile_slot;
-      continue;
-    }
-    if (s.kind == StageKind::free_flight && sources_slot >= 0) {
-      StageTimer timer(profile_, s.profile_slot);
-      driver_.prepare(t_end);
-      double sources_s = 0.0;
-      pool_->side_by_side([&] { driver_.process_events(t_end); },
-                          [&] {
-                            const auto start = std::chrono::steady_clock::now();
-                            return_gas_sources();
-                            sources_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-                          });
-      driver_.synchronize(t_end);
-      profile_.add(sources_slot, sources_s);
-      sources_slot = -1;
-      continue;
-    }
     StageTimer timer(profile_, s.profile_slot);
     switch (s.kind) {
       case StageKind::void_fraction:
@@ -257,9 +240,21 @@ void Simulation::step() {
         apply_gas_forces();
         if (!particles_.empty()) driver_.invalidate();
         break;
-      case StageKind::gas_sources: return_gas_sources(); break;
       case StageKind::external_forces: apply_external_forces(); break;
       case StageKind::free_flight: driver_.advance_to(t_end); break;
+      case StageKind::free_flight_beside_sources: {
+        driver_.prepare(t_end);
+        double sources_s = 0.0;
+        pool_->side_by_side([&] { driver_.process_events(t_end); },
+                            [&] {
+                              const auto start = std::chrono::steady_clock::now();
+                              return_gas_sources();
+                              sources_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                            });
+        driver_.synchronize(t_end);
+        profile_.add(s.second_slot, sources_s);
+        break;
+      }
       case StageKind::outflow: remove_outflow(); break;
       case StageKind::feed: feed_particles(); break;
     }

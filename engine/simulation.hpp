@@ -85,15 +85,16 @@ class Simulation {
     void_fraction,
     gas_solve,
     gas_forces,
-    gas_sources,
     external_forces,
     free_flight,
+    free_flight_beside_sources,  // the free flight's events and gas_sources at once
     outflow,
     feed
   };
   struct Stage {
     StageKind kind;
     int profile_slot;
+    int second_slot = -1;  // free_flight_beside_sources: gas_sources' slot
   };
   void build_stages();
   void apply_external_forces();
