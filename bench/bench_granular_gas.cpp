@@ -43,6 +43,7 @@ void BM_GranularGas(benchmark::State& state) {
   for (int k = 0; k < 3; ++k) sim.step();  // builds the event list, relaxes the start
   const auto c0 = sim.event_counters().collisions_pp;
   const auto x0 = sim.event_counters().cell_crossings;
+  const auto s0 = sim.event_counters().stale_events;
   std::int64_t steps = 0;
   for (auto _ : state) {
     sim.step();
@@ -54,6 +55,8 @@ void BM_GranularGas(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(steps) * n, benchmark::Counter::kIsRate);
   state.counters["crossings_per_collision"] =
       static_cast<double>(sim.event_counters().cell_crossings - x0) / std::max(collisions, 1.0);
+  state.counters["stale_per_collision"] =
+      static_cast<double>(sim.event_counters().stale_events - s0) / std::max(collisions, 1.0);
 }
 
 // Args: area fraction in percent, particle count, neighbour-cell side in percent of the

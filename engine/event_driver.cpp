@@ -111,6 +111,11 @@ void EventDriver::rebuild(double horizon, bool prune) {
       const int ix = grid_.column_of(p_.x[i]), iy = grid_.row_of(p_.y[i]);
       f_[i] = Flight{p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], now_, p_.radius[i], -1, grid_.index(ix, iy),
                      static_cast<std::int16_t>(ix), static_cast<std::int16_t>(iy), 0};
+      Prediction& q = pred_[i];
+      q.omega = p_.omega[i];
+      q.mass = p_.mass[i];
+      q.inertia = p_.inertia[i];
+      q.last_collision_s = p_.last_collision_s[i];
     }
   });
   head_.assign(grid_.cell_count(), -1);
@@ -141,7 +146,12 @@ void EventDriver::rebuild(double horizon, bool prune) {
       double best = kNever;
       int partner = kNoPartner;
       scan_cells(i, cells, count, q.x, q.y, best, partner);
-      pred_[i] = Prediction{best, kNever, partner, 0, 0};
+      Prediction& pr = pred_[i];
+      pr.event_time = best;
+      pr.cross_time = kNever;
+      pr.partner = partner;
+      pr.partner_count = 0;
+      pr.cross_dir = 0;
       predict_wall(i, q.x, q.y);
       predict_crossing(i);
     }
@@ -401,11 +411,12 @@ void EventDriver::collide_pair(int a, int b) {
   const Vec2 r = settings_.domain.minimum_image(fb.x - fa.x, fb.y - fa.y);
   const Vec2 n = r / norm(r);
 
-  SphereState sa{{fa.vx, fa.vy}, p_.omega[a], fa.r, p_.mass[a], p_.inertia[a]};
-  SphereState sb{{fb.vx, fb.vy}, p_.omega[b], fb.r, p_.mass[b], p_.inertia[b]};
+  Prediction &ca = pred_[a], &cb = pred_[b];
+  SphereState sa{{fa.vx, fa.vy}, ca.omega, fa.r, ca.mass, ca.inertia};
+  SphereState sb{{fb.vx, fb.vy}, cb.omega, fb.r, cb.mass, cb.inertia};
   const double cn = dot(n, sa.v - sb.v);
   CollisionParams params = settings_.particle;
-  if (settings_.remedy.makes_elastic(now_, p_.last_collision_s[a], p_.last_collision_s[b], cn)) {
+  if (settings_.remedy.makes_elastic(now_, ca.last_collision_s, cb.last_collision_s, cn)) {
     params = CollisionParams{1.0, 0.0, 0.0};
     ++counters_.collapse_remedies;
   }
@@ -414,11 +425,11 @@ void EventDriver::collide_pair(int a, int b) {
   } else {
     collide_smooth(sa, sb, n, params.e);
   }
-  fa.vx = sa.v.x; fa.vy = sa.v.y; p_.omega[a] = sa.omega;
-  fb.vx = sb.v.x; fb.vy = sb.v.y; p_.omega[b] = sb.omega;
+  fa.vx = sa.v.x; fa.vy = sa.v.y; ca.omega = sa.omega;
+  fb.vx = sb.v.x; fb.vy = sb.v.y; cb.omega = sb.omega;
   ++fa.count;
   ++fb.count;
-  p_.last_collision_s[a] = p_.last_collision_s[b] = now_;
+  ca.last_collision_s = cb.last_collision_s = now_;
   ++counters_.collisions_pp;
   predict_crossing(a);
   predict_crossing(b);
@@ -434,10 +445,11 @@ void EventDriver::collide_with_wall(int a, int wall) {
     case kWallBottom: n = {0.0, -1.0}; break;
     default: n = {0.0, 1.0}; break;
   }
-  SphereState sa{{fa.vx, fa.vy}, p_.omega[a], fa.r, p_.mass[a], p_.inertia[a]};
+  Prediction& ca = pred_[a];
+  SphereState sa{{fa.vx, fa.vy}, ca.omega, fa.r, ca.mass, ca.inertia};
   const double cn = dot(n, sa.v);
   CollisionParams params = settings_.wall;
-  if (settings_.remedy.makes_elastic(now_, p_.last_collision_s[a], p_.last_collision_s[a], cn)) {
+  if (settings_.remedy.makes_elastic(now_, ca.last_collision_s, ca.last_collision_s, cn)) {
     params = CollisionParams{1.0, 0.0, 0.0};
     ++counters_.collapse_remedies;
   }
@@ -448,9 +460,9 @@ void EventDriver::collide_with_wall(int a, int wall) {
     const double vn = dot(n, sa.v);
     if (vn > 0.0) sa.v -= (1.0 + params.e) * vn * n;
   }
-  fa.vx = sa.v.x; fa.vy = sa.v.y; p_.omega[a] = sa.omega;
+  fa.vx = sa.v.x; fa.vy = sa.v.y; ca.omega = sa.omega;
   ++fa.count;
-  p_.last_collision_s[a] = now_;
+  ca.last_collision_s = now_;
   ++counters_.collisions_pw;
   predict_crossing(a);
 }
@@ -465,6 +477,8 @@ void EventDriver::synchronize(double t) {
       p_.y[i] = f_[i].y;
       p_.vx[i] = f_[i].vx;
       p_.vy[i] = f_[i].vy;
+      p_.omega[i] = pred_[i].omega;
+      p_.last_collision_s[i] = pred_[i].last_collision_s;
     }
   };
   for_each_particle(body);
@@ -496,7 +510,12 @@ void EventDriver::save(ByteWriter& w) const {
   if (rebuild_next) return;
   w.put_vector(f_);
   w.put_vector(head_);
-  w.put_vector(pred_);
+  std::vector<SavedPrediction> saved(pred_.size());
+  for (std::size_t i = 0; i < pred_.size(); ++i) {
+    const Prediction& q = pred_[i];
+    saved[i] = {q.event_time, q.cross_time, q.partner, q.partner_count, q.cross_dir};
+  }
+  w.put_vector(saved);
 }
 
 void EventDriver::restore(ByteReader& r) {
@@ -510,8 +529,14 @@ void EventDriver::restore(ByteReader& r) {
   if (needs_rebuild_) return;
   f_ = r.get_vector<Flight>("the flight records");
   head_ = r.get_vector<int>("the neighbour-cell lists");
-  pred_ = r.get_vector<Prediction>("the predictions");
+  const auto saved = r.get_vector<SavedPrediction>("the predictions");
   const int n = static_cast<int>(p_.size());
+  pred_.resize(saved.size());
+  for (std::size_t i = 0; i < saved.size() && static_cast<int>(i) < n; ++i) {
+    const SavedPrediction& q = saved[i];
+    pred_[i] = {q.event_time, q.cross_time, q.partner, q.partner_count, q.cross_dir,
+                p_.omega[i], p_.mass[i], p_.inertia[i], p_.last_collision_s[i]};
+  }
   if (static_cast<int>(f_.size()) != n || static_cast<int>(pred_.size()) != n ||
       static_cast<int>(head_.size()) != grid_.cell_count())
     r.fail("the flight state", "its sizes do not match the particles and the neighbour cells");

@@ -211,14 +211,30 @@ class EventDriver {
   void build_neighbour_tables();
   bool reflects_[4] = {};  // per Side: a wall or an inflow, which reflect particles
   double width_ = 0.0, height_ = 0.0;
-  // What each particle expects next, indexed like ParticleArrays, together in one place
-  // because an event reads all of it.
-  struct Prediction {
+  // What each particle expects next, indexed like ParticleArrays, and what a collision of
+  // it reads besides its flight record: one cache line, because an event reads the
+  // prediction anyway and a collision writes its partner's new one, so the partner's mass
+  // and spin come with it (at N = 10^5 separate arrays cost eight cache misses a
+  // collision). The spin and the last collision time are the driver's during a step and
+  // are written back with the positions.
+  struct alignas(64) Prediction {
     double event_time;          // earliest predicted interaction, s
     double cross_time;          // next cell crossing, s
     int partner;                // particle slot, a wall code, or kNoPartner
     std::uint32_t partner_count;  // the partner's collision count when predicted
     std::int32_t cross_dir;     // 0:+x 1:-x 2:+y 3:-y
+    double omega;               // rad/s
+    double mass, inertia;       // kg, kg m^2
+    double last_collision_s;    // for the collapse remedy
+  };
+  static_assert(sizeof(Prediction) == 64);
+  // What a checkpoint keeps of a prediction; the rest is in the particle arrays, which are
+  // synchronised at every step's end.
+  struct SavedPrediction {
+    double event_time, cross_time;
+    int partner;
+    std::uint32_t partner_count;
+    std::int32_t cross_dir;
   };
   std::vector<Prediction> pred_;
 };
