@@ -34,6 +34,7 @@ void CalendarQueue::build(const std::vector<double>& keys, double horizon) {
     width_ = q > 0 && span > 0.0 ? 2.0 * span / static_cast<double>(q) : 1.0;
     if (!std::isfinite(width_) || width_ <= 0.0) width_ = 1.0;
   }
+  set_width(width_);
   pops_this_year_ = 0;
   // In reverse, so that each list runs in index order (the order does not matter for the
   // pops, which compare keys and indices, only for a repeatable layout).
@@ -41,8 +42,16 @@ void CalendarQueue::build(const std::vector<double>& keys, double horizon) {
     if (keys[i] <= horizon) link(i, bucket_for(keys[i]));
 }
 
+void CalendarQueue::set_width(double width) {
+  // Wide enough that its inverse is finite (a zero offset times infinity is no number).
+  width_ = std::max(width, 1e-300);
+  inverse_width_ = 1.0 / width_;
+}
+
 int CalendarQueue::bucket_for(double key) const {
-  const double offset = (key - year_start_) / width_;
+  // A product, not a quotient: monotone in the key all the same, which is all the order
+  // of the buckets needs.
+  const double offset = (key - year_start_) * inverse_width_;
   if (!(offset < static_cast<double>(buckets_))) return kOverflow;
   // A key before the current bucket (round-off before "now") joins the current bucket;
   // every key in a later bucket is larger, so the order is kept.
@@ -129,7 +138,7 @@ void CalendarQueue::move_all_to_overflow() {
 void CalendarQueue::start_year(double year_start, double width) {
   move_all_to_overflow();
   year_start_ = year_start;
-  width_ = width;
+  set_width(width);
   current_ = 0;
   pops_this_year_ = 0;
   for (int j = overflow_head_; j >= 0;) {

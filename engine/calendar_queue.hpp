@@ -60,7 +60,8 @@ class CalendarQueue {
   std::vector<int> head_;       // per bucket
   int overflow_head_ = -1;
   int buckets_ = 1;
-  double width_ = 1.0;
+  double width_ = 1.0, inverse_width_ = 1.0;
+  void set_width(double width);
   double horizon_ = kInfinity;
   std::vector<double> sample_;  // scratch of build()
   double year_start_ = 0.0;     // time at the start of bucket 0 of this year

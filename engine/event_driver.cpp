@@ -24,6 +24,8 @@ EventDriver::EventDriver(ParticleArrays& particles, EventDriverSettings settings
     reflects_[static_cast<int>(side)] = dom.reflects(side);
   width_ = dom.width;
   height_ = dom.height;
+  periodic_x_ = dom.periodic_x();
+  periodic_y_ = dom.periodic_y();
 }
 
 void EventDriver::build_neighbour_tables() {
@@ -43,6 +45,18 @@ void EventDriver::build_neighbour_tables() {
       const double shift = jy - iy == d ? 0.0 : (d > 0 ? -dom.height : dom.height);
       row_nb_[3 * iy + d + 1] = {jy < 0 ? -1 : jy * grid_.nx(), shift};
     }
+  }
+  column_edge_.resize(2 * grid_.nx());
+  for (int ix = 0; ix < grid_.nx(); ++ix) {
+    const double w = grid_.cell_width();
+    column_edge_[2 * ix] = grid_.shifted_column(ix, -1) >= 0 ? ix * w : -kNever;
+    column_edge_[2 * ix + 1] = grid_.shifted_column(ix, 1) >= 0 ? (ix + 1) * w : kNever;
+  }
+  row_edge_.resize(2 * grid_.ny());
+  for (int iy = 0; iy < grid_.ny(); ++iy) {
+    const double h = grid_.cell_height();
+    row_edge_[2 * iy] = grid_.shifted_row(iy, -1) >= 0 ? iy * h : -kNever;
+    row_edge_[2 * iy + 1] = grid_.shifted_row(iy, 1) >= 0 ? (iy + 1) * h : kNever;
   }
 }
 
@@ -95,6 +109,24 @@ void EventDriver::sort_by_cell() {
   p_.permute(order);
 }
 
+inline void EventDriver::predict_crossing(int i) {
+  // The edge ahead comes from a table and is chosen without a branch (the sign of a
+  // velocity is a coin toss); an edge with no cell beyond is infinitely far (border cells
+  // on non-periodic sides extend without limit, so a particle beyond an outflow stays in
+  // the last row until it is removed at the end of the step).
+  const Flight& q = f_[i];
+  const bool right = q.vx > 0.0, up = q.vy > 0.0;
+  const double gx = (column_edge_[2 * q.ix + right] - q.x) / q.vx;
+  const double gy = (row_edge_[2 * q.iy + up] - q.y) / q.vy;
+  const double tx = q.vx != 0.0 ? gx : kNever;
+  const double ty = q.vy != 0.0 ? gy : kNever;
+  const std::int32_t dx = (tx < kNever) & !right, dy = 2 + ((ty < kNever) & !up);
+  const double t = std::min(tx, ty);
+  pred_[i].cross_dir = tx <= ty ? dx : dy;
+  // Round-off can put a centre a hair outside its cell: cross at once, never in the past.
+  pred_[i].cross_time = t < kNever ? q.t + std::max(t, 0.0) : kNever;
+}
+
 void EventDriver::rebuild(double horizon, bool prune) {
   const int n = static_cast<int>(p_.size());
   velocities_changed_ = false;
@@ -141,11 +173,14 @@ void EventDriver::rebuild(double horizon, bool prune) {
     for (std::size_t k = begin; k < end; ++k) {
       const int i = static_cast<int>(k);
       const Flight& q = f_[i];
-      CellRef cells[9];
-      const int count = prune ? reachable_block(q, horizon, cells) : occupied_block(q.ix, q.iy, cells);
       double best = kNever;
       int partner = kNoPartner;
-      scan_cells(i, cells, count, q.x, q.y, best, partner);
+      if (prune) {
+        CellRef cells[9];
+        scan_cells(i, cells, reachable_block(q, horizon, cells), q.x, q.y, best, partner);
+      } else {
+        scan_block(i, q.x, q.y, best, partner);
+      }
       Prediction& pr = pred_[i];
       pr.event_time = best;
       pr.cross_time = kNever;
@@ -177,18 +212,26 @@ EventDriver::CellRef EventDriver::neighbour(int ix, int iy, int dx, int dy) cons
   return {r.index + c.index, c.shift, r.shift};
 }
 
-int EventDriver::occupied_block(int ix, int iy, CellRef* out) const {
+void EventDriver::scan_block(int i, double xi, double yi, double& best, int& partner) const {
+  const Flight& q = f_[i];
   const int nx = grid_.nx();
-  if (ix > 0 && iy > 0 && ix < nx - 1 && iy < grid_.ny() - 1) {
-    // Inside the grid (most cells): nine neighbours at fixed offsets, no image shifts.
-    int count = 0;
-    const int centre = iy * nx + ix;
-    for (const int row : {centre - nx, centre, centre + nx})
-      for (const int cell : {row - 1, row, row + 1})
-        if (head_[cell] >= 0) out[count++] = {cell, 0.0, 0.0};
-    return count;
+  if (q.ix > 0 && q.iy > 0 && q.ix < nx - 1 && q.iy < grid_.ny() - 1) {
+    // Inside the grid (most cells): three rows of three cells at fixed offsets, no image
+    // shifts, and an empty cell costs one load.
+    const int* head = head_.data() + (q.iy - 1) * nx + q.ix;
+    Earliest e{best, partner};
+    for (int r = 0; r < 3; ++r, head += nx) {
+      e = scan_list(head[-1], q, xi, yi, e);
+      e = scan_list(head[0], q, xi, yi, e);
+      e = scan_list(head[1], q, xi, yi, e);
+    }
+    best = e.time;
+    partner = e.partner;
+    return;
   }
-  return block_cells(ix, iy, out, [](int, int, int) { return true; });
+  CellRef cells[9];
+  const int count = block_cells(q.ix, q.iy, cells, [](int, int, int) { return true; });
+  scan_cells(i, cells, count, xi, yi, best, partner);
 }
 
 int EventDriver::reachable_block(const Flight& q, double horizon, CellRef* out) const {
@@ -215,11 +258,9 @@ void EventDriver::predict(int i) {
   const double dt = now_ - q.t;
   const double xi = q.x + q.vx * dt;
   const double yi = q.y + q.vy * dt;
-  CellRef cells[9];
-  const int count = occupied_block(q.ix, q.iy, cells);
   double best = kNever;
   int partner = kNoPartner;
-  scan_cells(i, cells, count, xi, yi, best, partner);
+  scan_block(i, xi, yi, best, partner);
   Prediction& pr = pred_[i];
   pr.event_time = best;
   pr.partner = partner;
@@ -228,33 +269,35 @@ void EventDriver::predict(int i) {
   schedule(i);
 }
 
+inline EventDriver::Earliest EventDriver::scan_list(int j, const Flight qi, double xs, double ys,
+                                                    Earliest best) const {
+  const Flight* f = f_.data();
+  const double now = now_;
+  for (; j >= 0; j = f[j].next) {
+    const Flight& q = f[j];
+    const double dtj = now - q.t;
+    const double rx = xs - (q.x + q.vx * dtj);
+    const double ry = ys - (q.y + q.vy * dtj);
+    const double t = now + pair_contact_time(rx, ry, qi.vx - q.vx, qi.vy - q.vy, qi.r + q.r);
+    // j == i gives r = 0, v = 0: no contact, so it needs no test of its own.
+    if (t < best.time) best = {t, j};
+  }
+  return best;
+}
+
 void EventDriver::scan_cells(int i, const CellRef* cells, int count, double xi, double yi,
                              double& best, int& partner) const {
-  const Flight* f = f_.data();
-  const double vxi = f[i].vx, vyi = f[i].vy, ri = f[i].r, now = now_;
-  double t_best = best;
-  int p_best = partner;
-  for (int k = 0; k < count; ++k) {
-    const double xs = xi + cells[k].shift_x, ys = yi + cells[k].shift_y;
-    for (int j = head_[cells[k].cell]; j >= 0; j = f[j].next) {
-      const Flight& q = f[j];
-      const double dtj = now - q.t;
-      const double rx = xs - (q.x + q.vx * dtj);
-      const double ry = ys - (q.y + q.vy * dtj);
-      const double t = now + pair_contact_time(rx, ry, vxi - q.vx, vyi - q.vy, ri + q.r);
-      // j == i gives r = 0, v = 0: no contact, so it needs no test of its own.
-      if (t < t_best) {
-        t_best = t;
-        p_best = j;
-      }
-    }
-  }
-  best = t_best;
-  partner = p_best;
+  Earliest e{best, partner};
+  for (int k = 0; k < count; ++k)
+    e = scan_list(head_[cells[k].cell], f_[i], xi + cells[k].shift_x, yi + cells[k].shift_y, e);
+  best = e.time;
+  partner = e.partner;
 }
 
 void EventDriver::predict_wall(int i, double xi, double yi) {
   // The earliest of the reflecting sides first, then one comparison with the pair event.
+  // The side is tested before the velocity's sign: the first never changes in a run, so an
+  // open side costs no mispredicted branch.
   const Flight& q = f_[i];
   double t = kNever;
   int wall = kNoPartner;
@@ -264,36 +307,11 @@ void EventDriver::predict_wall(int i, double xi, double yi) {
       wall = code;
     }
   };
-  if (q.vx < 0.0 && reflects_[0]) earliest(wall_contact_time(xi, q.vx, q.r, 0.0, false), kWallLeft);
-  if (q.vx > 0.0 && reflects_[1]) earliest(wall_contact_time(xi, q.vx, q.r, width_, true), kWallRight);
-  if (q.vy < 0.0 && reflects_[2]) earliest(wall_contact_time(yi, q.vy, q.r, 0.0, false), kWallBottom);
-  if (q.vy > 0.0 && reflects_[3]) earliest(wall_contact_time(yi, q.vy, q.r, height_, true), kWallTop);
+  if (reflects_[0] && q.vx < 0.0) earliest(wall_contact_time(xi, q.vx, q.r, 0.0, false), kWallLeft);
+  if (reflects_[1] && q.vx > 0.0) earliest(wall_contact_time(xi, q.vx, q.r, width_, true), kWallRight);
+  if (reflects_[2] && q.vy < 0.0) earliest(wall_contact_time(yi, q.vy, q.r, 0.0, false), kWallBottom);
+  if (reflects_[3] && q.vy > 0.0) earliest(wall_contact_time(yi, q.vy, q.r, height_, true), kWallTop);
   if (wall != kNoPartner) consider(i, wall, now_ + t);
-}
-
-void EventDriver::predict_crossing(int i) {
-  // Border cells on non-periodic sides extend without limit, so a particle beyond an
-  // outflow stays in the last row until it is removed at the end of the step.
-  const Flight& q = f_[i];
-  const int ix = q.ix, iy = q.iy;
-  double tx = kNever, ty = kNever;
-  std::int32_t dx = 0, dy = 2;
-  if (q.vx > 0.0 && grid_.shifted_column(ix, 1) >= 0) {
-    tx = ((ix + 1) * grid_.cell_width() - q.x) / q.vx;
-  } else if (q.vx < 0.0 && grid_.shifted_column(ix, -1) >= 0) {
-    tx = (ix * grid_.cell_width() - q.x) / q.vx;
-    dx = 1;
-  }
-  if (q.vy > 0.0 && grid_.shifted_row(iy, 1) >= 0) {
-    ty = ((iy + 1) * grid_.cell_height() - q.y) / q.vy;
-  } else if (q.vy < 0.0 && grid_.shifted_row(iy, -1) >= 0) {
-    ty = (iy * grid_.cell_height() - q.y) / q.vy;
-    dy = 3;
-  }
-  const double t = std::min(tx, ty);
-  pred_[i].cross_dir = tx <= ty ? dx : dy;
-  // Round-off can put a centre a hair outside its cell: cross at once, never in the past.
-  pred_[i].cross_time = t < kNever ? q.t + std::max(t, 0.0) : kNever;
 }
 
 void EventDriver::prepare(double t_end) {
@@ -369,6 +387,20 @@ void EventDriver::handle_crossing(int i) {
   }
   // The held prediction is still exact; only the strip of cells that just came into the
   // neighbourhood can hold an earlier partner.
+  Earliest e{pred_[i].event_time, kNoPartner};
+  const int nx = grid_.nx();
+  if (ix > 0 && iy > 0 && ix < nx - 1 && iy < grid_.ny() - 1) {
+    // Inside the grid: the strip's middle cell lies one step along the crossing, its ends
+    // one step across either way, all without image shifts.
+    const int along[4] = {1, -1, nx, -nx}, across[4] = {nx, nx, 1, 1};
+    const int* middle = head_.data() + q.cell + along[dir];
+    e = scan_list(middle[-across[dir]], q, q.x, q.y, e);
+    e = scan_list(middle[0], q, q.x, q.y, e);
+    e = scan_list(middle[across[dir]], q, q.x, q.y, e);
+    if (e.partner >= 0) consider(i, e.partner, e.time);
+    schedule(i);
+    return;
+  }
   CellRef strip[3];
   int count = 0;
   for (int k = -1; k <= 1; ++k) {
@@ -378,10 +410,8 @@ void EventDriver::handle_crossing(int i) {
                                  : neighbour(ix, iy, k, -1);
     if (c.cell >= 0 && head_[c.cell] >= 0) strip[count++] = c;
   }
-  int found = kNoPartner;
-  double t = pred_[i].event_time;
-  scan_cells(i, strip, count, q.x, q.y, t, found);
-  if (found >= 0) consider(i, found, t);
+  scan_cells(i, strip, count, q.x, q.y, e.time, e.partner);
+  if (e.partner >= 0) consider(i, e.partner, e.time);
   schedule(i);
 }
 
@@ -408,7 +438,13 @@ void EventDriver::collide_pair(int a, int b) {
   bring_to(a, now_);
   bring_to(b, now_);
   Flight &fa = f_[a], &fb = f_[b];
-  const Vec2 r = settings_.domain.minimum_image(fb.x - fa.x, fb.y - fa.y);
+  // Contact distances are at most a third of a periodic side (it has three cells at least),
+  // so one image shift, not a division, finds the minimum image.
+  auto nearest_image = [](double r, double side) { return r > 0.5 * side ? r - side : (r < -0.5 * side ? r + side : r); };
+  double rx = fb.x - fa.x, ry = fb.y - fa.y;
+  if (periodic_x_) rx = nearest_image(rx, width_);
+  if (periodic_y_) ry = nearest_image(ry, height_);
+  const Vec2 r{rx, ry};
   const Vec2 n = r / norm(r);
 
   Prediction &ca = pred_[a], &cb = pred_[b];

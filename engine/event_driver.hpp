@@ -113,8 +113,9 @@ class EventDriver {
   };
   // The cell at column/row offset (dx, dy) from (ix, iy); cell -1 when off the grid.
   CellRef neighbour(int ix, int iy, int dx, int dy) const;
-  // The occupied cells of the 3 x 3 block around (ix, iy); returns how many.
-  int occupied_block(int ix, int iy, CellRef* out) const;
+  // Earliest contact of i (at xi, yi now) with the particles of its own and the eight
+  // neighbouring cells, improving on (best, partner).
+  void scan_block(int i, double xi, double yi, double& best, int& partner) const;
   // The occupied cells of that block for which keep(cell, column 0-2, row 0-2) holds, in
   // row-major order.
   template <class Keep>
@@ -177,6 +178,13 @@ class EventDriver {
   };
   static_assert(sizeof(Flight) == 64);
 
+  // scan_cells for the particles of the list that starts at slot j, with i (flight qi)
+  // seen at (xs, ys). By value, so that the compiler keeps all of it in registers.
+  struct Earliest {
+    double time;
+    int partner;
+  };
+  Earliest scan_list(int j, Flight qi, double xs, double ys, Earliest best) const;
   void cell_insert(int i, int ix, int iy);
   // The occupied cells of the 3 x 3 block around q's cell that q can reach before the
   // horizon, going straight (the neighbour's fastest particle coming straight at it).
@@ -208,9 +216,13 @@ class EventDriver {
     double shift;
   };
   std::vector<Axis> column_nb_, row_nb_;
+  // For each column (row): its lower and upper edge, m, infinitely far where no cell lies
+  // beyond.
+  std::vector<double> column_edge_, row_edge_;
   void build_neighbour_tables();
   bool reflects_[4] = {};  // per Side: a wall or an inflow, which reflect particles
   double width_ = 0.0, height_ = 0.0;
+  bool periodic_x_ = false, periodic_y_ = false;
   // What each particle expects next, indexed like ParticleArrays, and what a collision of
   // it reads besides its flight record: one cache line, because an event reads the
   // prediction anyway and a collision writes its partner's new one, so the partner's mass
