@@ -4,6 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace riser {
 
 inline constexpr double kNever = std::numeric_limits<double>::infinity();
@@ -30,6 +34,33 @@ inline double pair_contact_time(double rx, double ry, double vx, double vy, doub
   const double d = b * b - v2 * c;
   if (d < 0.0) return kNever;
   return c / (-b + std::sqrt(d));
+}
+
+// pair_contact_time with every term computed and the cases chosen by masks instead of
+// branches: the same arithmetic, so the same times bit for bit. Whether a pair approaches
+// and whether its paths meet are coin tosses in a gas, and a mispredicted branch costs more
+// than the square root and the quotient. Compilers turn selects between such results back
+// into branches, hence SSE2's scalar operations; elsewhere, the branches.
+inline double pair_contact_time_selected(double rx, double ry, double vx, double vy, double sigma) {
+#if defined(__SSE2__)
+  const double b = rx * vx + ry * vy;
+  const double r2 = rx * rx + ry * ry;
+  const double c = r2 - sigma * sigma;
+  const double v2 = vx * vx + vy * vy;
+  const double d = b * b - v2 * c;
+  const __m128d zero = _mm_setzero_pd(), never = _mm_set_sd(kNever);
+  const __m128d vb = _mm_set_sd(b), vc = _mm_set_sd(c), vd = _mm_set_sd(d);
+  const __m128d root = _mm_sqrt_sd(zero, _mm_max_sd(vd, zero));
+  const __m128d ahead = _mm_div_sd(vc, _mm_add_sd(_mm_set_sd(-b), root));
+  const __m128d moving = _mm_cmpgt_sd(_mm_set_sd(b * b), _mm_set_sd(kRestingApproach * kRestingApproach * r2));
+  const __m128d touching = _mm_andnot_pd(moving, never);  // 0 when approaching, else never
+  const __m128d overlap = _mm_cmple_sd(vc, zero);
+  const __m128d t = _mm_or_pd(_mm_and_pd(overlap, touching), _mm_andnot_pd(overlap, ahead));
+  const __m128d meets = _mm_and_pd(_mm_cmplt_sd(vb, zero), _mm_cmpge_sd(vd, zero));
+  return _mm_cvtsd_f64(_mm_or_pd(_mm_and_pd(meets, t), _mm_andnot_pd(meets, never)));
+#else
+  return pair_contact_time(rx, ry, vx, vy, sigma);
+#endif
 }
 
 // A sphere of radius r at coordinate q moving with speed vq towards a wall at coordinate

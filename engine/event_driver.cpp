@@ -213,24 +213,45 @@ EventDriver::CellRef EventDriver::neighbour(int ix, int iy, int dx, int dy) cons
 }
 
 void EventDriver::scan_block(int i, double xi, double yi, double& best, int& partner) const {
-  const Flight& q = f_[i];
+  const Flight& qi = f_[i];
   const int nx = grid_.nx();
-  if (q.ix > 0 && q.iy > 0 && q.ix < nx - 1 && q.iy < grid_.ny() - 1) {
-    // Inside the grid (most cells): three rows of three cells at fixed offsets, no image
-    // shifts, and an empty cell costs one load.
-    const int* head = head_.data() + (q.iy - 1) * nx + q.ix;
-    Earliest e{best, partner};
-    for (int r = 0; r < 3; ++r, head += nx) {
-      e = scan_list(head[-1], q, xi, yi, e);
-      e = scan_list(head[0], q, xi, yi, e);
-      e = scan_list(head[1], q, xi, yi, e);
+  if (qi.ix > 0 && qi.iy > 0 && qi.ix < nx - 1 && qi.iy < grid_.ny() - 1) {
+    // Inside the grid (most cells): nine cells at fixed offsets and no image shifts. Their
+    // particles go through one queue, each taking its list successor's place, so that the
+    // loop ends once and not once per cell: with a fraction of a particle per cell, where
+    // a list ends is a coin toss, and each mispredicted end costs more than a pair test.
+    // A taken slot adds at most one, so at most nine wait at any time.
+    const Flight* f = f_.data();
+    int ring[16];
+    unsigned waiting = 0;
+    const int* head = head_.data() + (qi.iy - 1) * nx + qi.ix;
+    for (int r = 0; r < 3; ++r, head += nx)
+      for (int c = -1; c <= 1; ++c) {
+        const int j = head[c];
+        ring[waiting & 15] = j;
+        waiting += j >= 0;
+      }
+    double t_best = best;
+    int p_best = partner;
+    for (unsigned k = 0; k < waiting; ++k) {
+      const int j = ring[k & 15];
+      const Flight& q = f[j];
+      ring[waiting & 15] = q.next;
+      waiting += q.next >= 0;
+      const double dtj = now_ - q.t;
+      const double rx = xi - (q.x + q.vx * dtj);
+      const double ry = yi - (q.y + q.vy * dtj);
+      const double t = now_ + pair_contact_time_selected(rx, ry, qi.vx - q.vx, qi.vy - q.vy, qi.r + q.r);
+      const bool earlier = t < t_best;
+      t_best = earlier ? t : t_best;
+      p_best = earlier ? j : p_best;
     }
-    best = e.time;
-    partner = e.partner;
+    best = t_best;
+    partner = p_best;
     return;
   }
   CellRef cells[9];
-  const int count = block_cells(q.ix, q.iy, cells, [](int, int, int) { return true; });
+  const int count = block_cells(qi.ix, qi.iy, cells, [](int, int, int) { return true; });
   scan_cells(i, cells, count, xi, yi, best, partner);
 }
 
@@ -361,19 +382,25 @@ void EventDriver::handle_crossing(int i) {
   Flight& q = f_[i];
   int ix = q.ix, iy = q.iy;
   const int dir = pred_[i].cross_dir;
-  // The new cell follows from the crossing direction, not from the (rounded) position.
-  if (dir == 0) {
-    if (ix == grid_.nx() - 1) q.x -= dom.width;
-    ix = grid_.shifted_column(ix, 1);
-  } else if (dir == 1) {
-    if (ix == 0) q.x += dom.width;
-    ix = grid_.shifted_column(ix, -1);
-  } else if (dir == 2) {
-    if (iy == grid_.ny() - 1) q.y -= dom.height;
-    iy = grid_.shifted_row(iy, 1);
-  } else {
-    if (iy == 0) q.y += dom.height;
-    iy = grid_.shifted_row(iy, -1);
+  // The new cell follows from the crossing direction, not from the (rounded) position, by
+  // table rather than by a four-way branch on a random direction. Only periodic sides are
+  // ever crossed at the grid's border (predict_crossing), and there the image shifts.
+  static constexpr int kStepX[4] = {1, -1, 0, 0}, kStepY[4] = {0, 0, 1, -1};
+  ix += kStepX[dir];
+  iy += kStepY[dir];
+  if (ix == grid_.nx()) {
+    ix = 0;
+    q.x -= dom.width;
+  } else if (ix < 0) {
+    ix = grid_.nx() - 1;
+    q.x += dom.width;
+  }
+  if (iy == grid_.ny()) {
+    iy = 0;
+    q.y -= dom.height;
+  } else if (iy < 0) {
+    iy = grid_.ny() - 1;
+    q.y += dom.height;
   }
   cell_remove(i);
   cell_insert(i, ix, iy);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "engine/collision_time.hpp"
@@ -61,6 +62,36 @@ TEST(CollisionTime, SeparatingOrGrazingPairNeverCollides) {
   EXPECT_EQ(pair_contact_time(4.9e-4, 0.0, 1.0, 0.0, 5e-4), kNever);  // overlapping, separating
   EXPECT_EQ(pair_contact_time(1e-3, 0.0, 0.0, 1.0, 5e-4), kNever);   // parallel paths
   EXPECT_EQ(pair_contact_time(1e-3, 6e-4, -1.0, 0.0, 5e-4), kNever); // passes by
+}
+
+TEST(CollisionTime, SelectedVersionEqualsTheBranchingOneBitForBit) {
+  // Every case of the branching version: apart and approaching, hitting or missing;
+  // separating; touching and overlapping, approaching at speed or at round-off speed
+  // (resting); the pair of a particle with itself.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double sigma = 5e-4;
+  auto same = [&](double rx, double ry, double vx, double vy) {
+    const double a = pair_contact_time(rx, ry, vx, vy, sigma);
+    const double b = pair_contact_time_selected(rx, ry, vx, vy, sigma);
+    EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << rx << " " << ry << " " << vx << " " << vy << ": " << a << " vs " << b;
+    return a;
+  };
+  int hits = 0, misses = 0, touching = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double scale = k % 3 == 0 ? 5.2e-4 : 3e-3;  // a third near contact or inside it
+    const double t = same(scale * u(rng), scale * u(rng), u(rng), u(rng));
+    hits += t > 0.0 && t < kNever;
+    misses += t == kNever;
+    touching += t == 0.0;
+  }
+  EXPECT_GT(hits, 1000);
+  EXPECT_GT(misses, 1000);
+  EXPECT_GT(touching, 100);
+  EXPECT_EQ(same(0.0, 0.0, 0.0, 0.0), kNever);              // itself
+  EXPECT_EQ(same(4.9e-4, 0.0, -1e-14, 0.0), kNever);        // resting contact
+  EXPECT_EQ(same(4.9e-4, 0.0, -1.0, 0.0), 0.0);             // overlapping, approaching
+  EXPECT_EQ(same(1e-3, 6e-4, -1.0, 0.0), kNever);           // passes by
 }
 
 TEST(CollisionTime, WallGap) {
