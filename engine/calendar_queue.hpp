@@ -32,6 +32,16 @@ class CalendarQueue {
     return min_item_ >= 0 ? node_[min_item_].key : kInfinity;
   }
   double key(int i) const { return node_[i].key; }
+  // An item likely to come up soon (the first of the bucket `ahead` buckets on), or -1;
+  // its queue entry is fetched into the cache on the way. For prefetching only: the item
+  // may leave or be overtaken before its turn.
+  int upcoming(int ahead) const {
+    const int b = current_ + ahead;
+    if (b >= buckets_) return -1;
+    const int i = head_[b];
+    if (i >= 0) __builtin_prefetch(&node_[i]);
+    return i;
+  }
   std::size_t size() const { return node_.size(); }
 
  private:

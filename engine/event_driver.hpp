@@ -142,6 +142,7 @@ class EventDriver {
   void sort_by_cell();
   void fold_periodic_images();
   static constexpr std::uint64_t kSortEvery = 16;  // rebuilds between sorts by cell
+  static constexpr int kPrefetchAhead = 2;         // buckets of the event queue
   void predict_wall(int i, double xi, double yi);
   void predict_crossing(int i);
   void consider(int i, int partner, double time);
