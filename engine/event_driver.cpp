@@ -212,42 +212,49 @@ EventDriver::CellRef EventDriver::neighbour(int ix, int iy, int dx, int dy) cons
   return {r.index + c.index, c.shift, r.shift};
 }
 
+inline EventDriver::Earliest EventDriver::scan_lists(const Flight& qi, double xi, double yi, const int* heads,
+                                                     int count, Earliest best) const {
+  // The particles of all the lists go through one queue, each taking its list successor's
+  // place, so that the loop ends once and not once per list: with a fraction of a particle
+  // per cell, where a list ends is a coin toss, and each mispredicted end costs more than a
+  // pair test. A taken slot adds at most one, so no more wait than there are lists (9).
+  const Flight* f = f_.data();
+  const double now = now_;
+  int ring[16];
+  unsigned waiting = 0;
+  for (int k = 0; k < count; ++k) {
+    ring[waiting & 15] = heads[k];
+    waiting += heads[k] >= 0;
+  }
+  for (unsigned m = 0; m < waiting; ++m) {
+    const int j = ring[m & 15];
+    const Flight& q = f[j];
+    ring[waiting & 15] = q.next;
+    waiting += q.next >= 0;
+    const double dtj = now - q.t;
+    const double rx = xi - (q.x + q.vx * dtj);
+    const double ry = yi - (q.y + q.vy * dtj);
+    // j == i gives r = 0, v = 0: no contact, so it needs no test of its own.
+    const double t = now + pair_contact_time_selected(rx, ry, qi.vx - q.vx, qi.vy - q.vy, qi.r + q.r);
+    const bool earlier = t < best.time;
+    best.time = earlier ? t : best.time;
+    best.partner = earlier ? j : best.partner;
+  }
+  return best;
+}
+
 void EventDriver::scan_block(int i, double xi, double yi, double& best, int& partner) const {
   const Flight& qi = f_[i];
   const int nx = grid_.nx();
   if (qi.ix > 0 && qi.iy > 0 && qi.ix < nx - 1 && qi.iy < grid_.ny() - 1) {
-    // Inside the grid (most cells): nine cells at fixed offsets and no image shifts. Their
-    // particles go through one queue, each taking its list successor's place, so that the
-    // loop ends once and not once per cell: with a fraction of a particle per cell, where
-    // a list ends is a coin toss, and each mispredicted end costs more than a pair test.
-    // A taken slot adds at most one, so at most nine wait at any time.
-    const Flight* f = f_.data();
-    int ring[16];
-    unsigned waiting = 0;
-    const int* head = head_.data() + (qi.iy - 1) * nx + qi.ix;
-    for (int r = 0; r < 3; ++r, head += nx)
-      for (int c = -1; c <= 1; ++c) {
-        const int j = head[c];
-        ring[waiting & 15] = j;
-        waiting += j >= 0;
-      }
-    double t_best = best;
-    int p_best = partner;
-    for (unsigned k = 0; k < waiting; ++k) {
-      const int j = ring[k & 15];
-      const Flight& q = f[j];
-      ring[waiting & 15] = q.next;
-      waiting += q.next >= 0;
-      const double dtj = now_ - q.t;
-      const double rx = xi - (q.x + q.vx * dtj);
-      const double ry = yi - (q.y + q.vy * dtj);
-      const double t = now_ + pair_contact_time_selected(rx, ry, qi.vx - q.vx, qi.vy - q.vy, qi.r + q.r);
-      const bool earlier = t < t_best;
-      t_best = earlier ? t : t_best;
-      p_best = earlier ? j : p_best;
-    }
-    best = t_best;
-    partner = p_best;
+    // Inside the grid (most cells): nine cells at fixed offsets and no image shifts.
+    int heads[9];
+    const int* row = head_.data() + (qi.iy - 1) * nx + qi.ix;
+    for (int r = 0; r < 3; ++r, row += nx)
+      for (int c = 0; c < 3; ++c) heads[3 * r + c] = row[c - 1];
+    const Earliest e = scan_lists(qi, xi, yi, heads, 9, {best, partner});
+    best = e.time;
+    partner = e.partner;
     return;
   }
   CellRef cells[9];
@@ -290,29 +297,33 @@ void EventDriver::predict(int i) {
   schedule(i);
 }
 
-inline EventDriver::Earliest EventDriver::scan_list(int j, const Flight qi, double xs, double ys,
-                                                    Earliest best) const {
-  const Flight* f = f_.data();
-  const double now = now_;
-  for (; j >= 0; j = f[j].next) {
-    const Flight& q = f[j];
-    const double dtj = now - q.t;
-    const double rx = xs - (q.x + q.vx * dtj);
-    const double ry = ys - (q.y + q.vy * dtj);
-    const double t = now + pair_contact_time(rx, ry, qi.vx - q.vx, qi.vy - q.vy, qi.r + q.r);
-    // j == i gives r = 0, v = 0: no contact, so it needs no test of its own.
-    if (t < best.time) best = {t, j};
-  }
-  return best;
-}
-
 void EventDriver::scan_cells(int i, const CellRef* cells, int count, double xi, double yi,
                              double& best, int& partner) const {
-  Earliest e{best, partner};
-  for (int k = 0; k < count; ++k)
-    e = scan_list(head_[cells[k].cell], f_[i], xi + cells[k].shift_x, yi + cells[k].shift_y, e);
-  best = e.time;
-  partner = e.partner;
+  // List by list with the branches in the pair test: here come the rebuild's searches of
+  // the riser's wide cells, where lists are long and most pairs far apart leave at the
+  // first test, so the queue and the selected test of scan_lists would cost more than the
+  // mispredictions they save (callgrind on the riser, 2026-12-14).
+  const Flight* f = f_.data();
+  const Flight& qi = f[i];
+  const double now = now_;
+  double t_best = best;
+  int p_best = partner;
+  for (int k = 0; k < count; ++k) {
+    const double xs = xi + cells[k].shift_x, ys = yi + cells[k].shift_y;
+    for (int j = head_[cells[k].cell]; j >= 0; j = f[j].next) {
+      const Flight& q = f[j];
+      const double dtj = now - q.t;
+      const double rx = xs - (q.x + q.vx * dtj);
+      const double ry = ys - (q.y + q.vy * dtj);
+      const double t = now + pair_contact_time(rx, ry, qi.vx - q.vx, qi.vy - q.vy, qi.r + q.r);
+      if (t < t_best) {
+        t_best = t;
+        p_best = j;
+      }
+    }
+  }
+  best = t_best;
+  partner = p_best;
 }
 
 void EventDriver::predict_wall(int i, double xi, double yi) {
@@ -428,9 +439,8 @@ void EventDriver::handle_crossing(int i) {
     // one step across either way, all without image shifts.
     const int along[4] = {1, -1, nx, -nx}, across[4] = {nx, nx, 1, 1};
     const int* middle = head_.data() + q.cell + along[dir];
-    e = scan_list(middle[-across[dir]], q, q.x, q.y, e);
-    e = scan_list(middle[0], q, q.x, q.y, e);
-    e = scan_list(middle[across[dir]], q, q.x, q.y, e);
+    const int heads[3] = {middle[-across[dir]], middle[0], middle[across[dir]]};
+    e = scan_lists(q, q.x, q.y, heads, 3, e);
     if (e.partner >= 0) consider(i, e.partner, e.time);
     schedule(i);
     return;

@@ -120,15 +120,17 @@ class EventDriver {
   // row-major order.
   template <class Keep>
   int block_cells(int ix, int iy, CellRef* out, Keep&& keep) const {
+    // Every one of the nine is tested and appended without a branch (an occupied cell
+    // within reach is a coin toss); keep() is asked of empty cells too, and ignored.
     const Axis* cols = &column_nb_[3 * ix];
     const Axis* rows = &row_nb_[3 * iy];
     int count = 0;
     for (int r = 0; r < 3; ++r) {
-      if (rows[r].index < 0) continue;
       for (int c = 0; c < 3; ++c) {
-        if (cols[c].index < 0) continue;
-        const int cell = rows[r].index + cols[c].index;
-        if (head_[cell] >= 0 && keep(cell, c, r)) out[count++] = {cell, cols[c].shift, rows[r].shift};
+        const bool on_grid = (rows[r].index >= 0) & (cols[c].index >= 0);
+        const int cell = on_grid ? rows[r].index + cols[c].index : 0;
+        out[count] = {cell, cols[c].shift, rows[r].shift};
+        count += on_grid & (head_[cell] >= 0) & keep(cell, c, r);
       }
     }
     return count;
@@ -179,13 +181,15 @@ class EventDriver {
   };
   static_assert(sizeof(Flight) == 64);
 
-  // scan_cells for the particles of the list that starts at slot j, with i (flight qi)
-  // seen at (xs, ys). By value, so that the compiler keeps all of it in registers.
+  // The earliest contact of i (flight qi, seen at xi, yi) with the particles of the lists
+  // that start at slots heads[0 ... count - 1] (no image shifts, at most 9 lists), improving
+  // on best; for cells of a fraction of a particle each. By value, so that the compiler
+  // keeps all of it in registers.
   struct Earliest {
     double time;
     int partner;
   };
-  Earliest scan_list(int j, Flight qi, double xs, double ys, Earliest best) const;
+  Earliest scan_lists(const Flight& qi, double xi, double yi, const int* heads, int count, Earliest best) const;
   void cell_insert(int i, int ix, int iy);
   // The occupied cells of the 3 x 3 block around q's cell that q can reach before the
   // horizon, going straight (the neighbour's fastest particle coming straight at it).
