@@ -30,8 +30,3 @@ target_include_directories(riser_engine PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BIN
 target_link_libraries(riser_engine
   PUBLIC fmt::fmt Eigen3::Eigen Threads::Threads
   PRIVATE riser_options tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ZLIB::ZLIB LAPACK::LAPACK)
-
-# The event loop chooses between floating-point results with selects rather than branches
-# (collision_time.hpp): without errno for sqrt and with traps off, which the engine never
-# uses, the compiler may compute both sides. Neither flag changes a result.
-set_source_files_properties(event_driver.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
