@@ -404,22 +404,18 @@ void EventDriver::handle_crossing(int i) {
   // table rather than by a four-way branch on a random direction. Only periodic sides are
   // ever crossed at the grid's border (predict_crossing), and there the image shifts.
   static constexpr int kStepX[4] = {1, -1, 0, 0}, kStepY[4] = {0, 0, 1, -1};
-  ix += kStepX[dir];
-  iy += kStepY[dir];
-  if (ix == grid_.nx()) {
-    ix = 0;
-    q.x -= dom.width;
-  } else if (ix < 0) {
-    ix = grid_.nx() - 1;
-    q.x += dom.width;
-  }
-  if (iy == grid_.ny()) {
-    iy = 0;
-    q.y -= dom.height;
-  } else if (iy < 0) {
-    iy = grid_.ny() - 1;
-    q.y += dom.height;
-  }
+  auto step = [](int& index, int delta, int count, double& coordinate, double side) {
+    index += delta;
+    if (index == count) {
+      index = 0;
+      coordinate -= side;
+    } else if (index < 0) {
+      index = count - 1;
+      coordinate += side;
+    }
+  };
+  step(ix, kStepX[dir], grid_.nx(), q.x, dom.width);
+  step(iy, kStepY[dir], grid_.ny(), q.y, dom.height);
   cell_remove(i);
   cell_insert(i, ix, iy);
   predict_crossing(i);
