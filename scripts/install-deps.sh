@@ -7,7 +7,7 @@ core=(build-essential cmake pkg-config
       zlib1g-dev liblapack-dev libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev libeigen3-dev
       libgtest-dev libgmock-dev libbenchmark-dev clang
       libvtk9-dev libosmesa6-dev libglew-dev ffmpeg
-      qt6-base-dev qt6-charts-dev libgl-dev xvfb xauth)
+      qt6-base-dev libqt6opengl6-dev qt6-charts-dev libgl-dev xvfb xauth)
 
 want=("${core[@]}")
 
