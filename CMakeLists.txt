@@ -21,10 +21,26 @@ option(RISER_BUILD_RENDER "Build render/ (VTK) and the headless renderer" ON)
 option(RISER_BUILD_GUI "Build riserlab, the Qt 6 desktop app (needs render/)" ON)
 option(RISER_FUZZ "Build the libFuzzer targets (clang only; make test-fuzz)" OFF)
 
+# Link-time optimisation in Release builds: the step's hot loops call across files (the
+# drag law, the node weights), and inlining them there made the riser's gas_forces stage
+# a quarter faster, with the same results bit for bit (docs/performance.md). The sanitizer
+# and fuzzer builds (RelWithDebInfo) go without it.
+include(CheckIPOSupported)
+check_ipo_supported(RESULT riser_ipo_supported LANGUAGES CXX)
+if(riser_ipo_supported AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  set(riser_lto ON)
+endif()
+
 # Warnings and sanitizers are target options (riser_options), not global flags.
 add_library(riser_options INTERFACE)
 target_compile_options(riser_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion $<$<BOOL:${RISER_WERROR}>:-Werror>)
+if(riser_lto)
+  # GCC 12 warns falsely about std::string's copies once they are inlined at link time
+  # (GCC bug 105651).
+  target_link_options(riser_options INTERFACE -Wno-stringop-overflow)
+endif()
 if(RISER_SANITIZE)
   target_compile_options(riser_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(riser_options INTERFACE -fsanitize=address,undefined)
