@@ -20,26 +20,6 @@ bool prescribed(const GasGridSpec& g, int side) {
 
 }  // namespace
 
-NodeWeights NodeLattice::weights(double x, double y) const {
-  // Bilinear weights on the lattice; indices beyond its range are folded onto its ends, or
-  // wrapped on a periodic axis.
-  const double s = (x - x0) * inv_hx, t = (y - y0) * inv_hy;
-  const int a = static_cast<int>(std::floor(s)), b = static_cast<int>(std::floor(t));
-  const double fs = std::clamp(s - a, 0.0, 1.0), ft = std::clamp(t - b, 0.0, 1.0);
-  auto fold = [](int k, int lo, int hi, int wrap) {
-    if (wrap > 0) return ((k % wrap) + wrap) % wrap;
-    return std::clamp(k, lo, hi);
-  };
-  // Two columns and two rows, folded once each, make the four nodes.
-  const int a0 = fold(a, a_lo, a_hi, wrap_a), a1 = fold(a + 1, a_lo, a_hi, wrap_a);
-  const int b0 = fold(b, b_lo, b_hi, wrap_b), b1 = fold(b + 1, b_lo, b_hi, wrap_b);
-  NodeWeights nw;
-  nw.i = {a0, a1, a0, a1};
-  nw.j = {b0, b0, b1, b1};
-  nw.w = {(1 - fs) * (1 - ft), fs * (1 - ft), (1 - fs) * ft, fs * ft};
-  return nw;
-}
-
 GasNodeLattices::GasNodeLattices(const GasGridSpec& g) {
   const double dx = g.width_m / g.nx, dy = g.height_m / g.ny;
   const bool periodic_y = g.sides[2].kind == GasBoundaryKind::periodic;
@@ -145,6 +125,25 @@ AreaShare area_share(const GasGridSpec& g, double dx, double dy, bool wrap, doub
     share.row[0] = c.j0;
     share.area[0] = std::numbers::pi * r * r;
     share.count = 1;
+    return share;
+  }
+  // Across one grid line, within one row or one column: the segment on one side and the
+  // rest of the disk on the other.
+  const bool in_row = c.j0 == c.j1 && cy - r >= c.j0 * dy && cy + r < (c.j0 + 1) * dy;
+  const bool in_column = c.i0 == c.i1;
+  if ((in_row && c.i1 == c.i0 + 1) || (in_column && c.j1 == c.j0 + 1 && cy - r >= c.j0 * dy && cy + r < (c.j1 + 1) * dy)) {
+    const double whole = std::numbers::pi * r * r;
+    const double first = in_row ? disk_area_below(c.i1 * dx - cx, r) : disk_area_below(c.j1 * dy - cy, r);
+    const int columns[2] = {wrapped_column(g, c.i0, wrap), wrapped_column(g, c.i1, wrap)};
+    const int rows[2] = {c.j0, c.j1};
+    const double areas[2] = {first, whole - first};
+    for (int k = 0; k < 2; ++k) {
+      if (columns[k] < 0) continue;  // beyond a side without a wrap
+      share.column[share.count] = columns[k];
+      share.row[share.count] = rows[k];
+      share.area[share.count] = areas[k];
+      ++share.count;
+    }
     return share;
   }
   if (c.i1 - c.i0 > 1 || c.j1 - c.j0 > 1) {

@@ -4,7 +4,9 @@
 // nodes, and the particle's reaction force returned to the same nodes with the same
 // weights, so that the momentum given to the gas equals the momentum taken from the
 // particles to round-off.
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "engine/gas_solver.hpp"
 #include "engine/particles.hpp"
@@ -30,6 +32,26 @@ struct NodeLattice {
   int a_lo, a_hi, b_lo, b_hi, wrap_a, wrap_b;
   NodeWeights weights(double x, double y) const;
 };
+
+inline NodeWeights NodeLattice::weights(double x, double y) const {
+  // Bilinear weights on the lattice; indices beyond its range are folded onto its ends, or
+  // wrapped on a periodic axis.
+  const double s = (x - x0) * inv_hx, t = (y - y0) * inv_hy;
+  const int a = static_cast<int>(std::floor(s)), b = static_cast<int>(std::floor(t));
+  const double fs = std::clamp(s - a, 0.0, 1.0), ft = std::clamp(t - b, 0.0, 1.0);
+  auto fold = [](int k, int lo, int hi, int wrap) {
+    if (wrap > 0) return ((k % wrap) + wrap) % wrap;
+    return std::clamp(k, lo, hi);
+  };
+  // Two columns and two rows, folded once each, make the four nodes.
+  const int a0 = fold(a, a_lo, a_hi, wrap_a), a1 = fold(a + 1, a_lo, a_hi, wrap_a);
+  const int b0 = fold(b, b_lo, b_hi, wrap_b), b1 = fold(b + 1, b_lo, b_hi, wrap_b);
+  NodeWeights nw;
+  nw.i = {a0, a1, a0, a1};
+  nw.j = {b0, b0, b1, b1};
+  nw.w = {(1 - fs) * (1 - ft), fs * (1 - ft), (1 - fs) * ft, fs * ft};
+  return nw;
+}
 
 // The two staggered lattices of a grid: u nodes at (i dx, (j + 1/2) dy), v nodes at
 // ((i + 1/2) dx, j dy). Built once for a loop over particles: their constants cost

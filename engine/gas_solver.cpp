@@ -188,6 +188,9 @@ void GasSolver::predict_momentum(double dt, Vec2 g, Field2D& us, Field2D& vs) co
   const double mu = gas_.viscosity_pa_s;
   const auto scheme = settings_.convection;
   const Field2D &u = u_, &v = v_, &p = p_;
+  // Reciprocals of the spacings: about twenty divisions per face otherwise, which were
+  // most of the predictor's time (docs/performance.md).
+  const double inv_dx = 1.0 / dx_, inv_dy = 1.0 / dy_;
   auto er = [&](int i, int j) { return eps_old_(i, j) * rho_old_(i, j); };
   auto corner = [&](const Field2D& f, int i, int j) {  // at (i dx, j dy)
     return 0.25 * (f(i - 1, j - 1) + f(i, j - 1) + f(i - 1, j) + f(i, j));
@@ -196,17 +199,17 @@ void GasSolver::predict_momentum(double dt, Vec2 g, Field2D& us, Field2D& vs) co
     return 0.25 * (er(i - 1, j - 1) + er(i, j - 1) + er(i - 1, j) + er(i, j));
   };
   auto div = [&](int i, int j) {
-    return (u(i + 1, j) - u(i, j)) / dx_ + (v(i, j + 1) - v(i, j)) / dy_;
+    return (u(i + 1, j) - u(i, j)) * inv_dx + (v(i, j + 1) - v(i, j)) * inv_dy;
   };
   // Newtonian stress (MODEL.md 5): sigma = mu (grad u + grad u^T - 2/3 div u I).
   auto sxx = [&](int i, int j) {
-    return mu * (2.0 * (u(i + 1, j) - u(i, j)) / dx_ - 2.0 / 3.0 * div(i, j));
+    return mu * (2.0 * (u(i + 1, j) - u(i, j)) * inv_dx - 2.0 / 3.0 * div(i, j));
   };
   auto syy = [&](int i, int j) {
-    return mu * (2.0 * (v(i, j + 1) - v(i, j)) / dy_ - 2.0 / 3.0 * div(i, j));
+    return mu * (2.0 * (v(i, j + 1) - v(i, j)) * inv_dy - 2.0 / 3.0 * div(i, j));
   };
   auto sxy = [&](int i, int j) {
-    return mu * ((u(i, j) - u(i, j - 1)) / dy_ + (v(i, j) - v(i - 1, j)) / dx_);
+    return mu * ((u(i, j) - u(i, j - 1)) * inv_dy + (v(i, j) - v(i - 1, j)) * inv_dx);
   };
   // The transported value across a face, upwind of the mass flux, with its far neighbour.
   auto pick = [&](double flux, double m2, double m1, double p1, double p2) {
@@ -231,12 +234,12 @@ void GasSolver::predict_momentum(double dt, Vec2 g, Field2D& us, Field2D& vs) co
         const double un =
             pick(fn, u(i, std::max(j - 1, -1)), u(i, j), u(i, j + 1), u(i, std::min(j + 2, ny)));
         const double us_ = pick(fs, u(i, std::max(j - 2, -1)), u(i, j - 1), u(i, j), u(i, j + 1));
-        const double conv = (fe * ue - fw * uw) / dx_ + (fn * un - fs * us_) / dy_;
+        const double conv = (fe * ue - fw * uw) * inv_dx + (fn * un - fs * us_) * inv_dy;
         const double visc =
-            (eps_old_(i, j) * sxx(i, j) - eps_old_(i - 1, j) * sxx(i - 1, j)) / dx_ +
-            (corner(eps_old_, i, j + 1) * sxy(i, j + 1) - corner(eps_old_, i, j) * sxy(i, j)) / dy_;
+            (eps_old_(i, j) * sxx(i, j) - eps_old_(i - 1, j) * sxx(i - 1, j)) * inv_dx +
+            (corner(eps_old_, i, j + 1) * sxy(i, j + 1) - corner(eps_old_, i, j) * sxy(i, j)) * inv_dy;
         const double eps_f = 0.5 * (eps_next_(i - 1, j) + eps_next_(i, j));
-        const double grad_p = (p(i, j) - p(i - 1, j)) / dx_;
+        const double grad_p = (p(i, j) - p(i - 1, j)) * inv_dx;
         // Eq. 10: d(eps rho u)/dt = -div(eps rho u u) - eps grad p - S_p + div(eps sigma) + eps rho
         // g.
         const double m =
@@ -264,13 +267,13 @@ void GasSolver::predict_momentum(double dt, Vec2 g, Field2D& us, Field2D& vs) co
         const double ve =
             pick(fe, v(std::max(i - 1, -1), j), v(i, j), v(i + 1, j), v(std::min(i + 2, nx), j));
         const double vw = pick(fw, v(std::max(i - 2, -1), j), v(i - 1, j), v(i, j), v(i + 1, j));
-        const double conv = (fe * ve - fw * vw) / dx_ + (fn * vn - fs * vs_) / dy_;
+        const double conv = (fe * ve - fw * vw) * inv_dx + (fn * vn - fs * vs_) * inv_dy;
         const double visc =
             (corner(eps_old_, i + 1, j) * sxy(i + 1, j) - corner(eps_old_, i, j) * sxy(i, j)) /
                 dx_ +
-            (eps_old_(i, j) * syy(i, j) - eps_old_(i, j - 1) * syy(i, j - 1)) / dy_;
+            (eps_old_(i, j) * syy(i, j) - eps_old_(i, j - 1) * syy(i, j - 1)) * inv_dy;
         const double eps_f = 0.5 * (eps_next_(i, j - 1) + eps_next_(i, j));
-        const double grad_p = (p(i, j) - p(i, j - 1)) / dy_;
+        const double grad_p = (p(i, j) - p(i, j - 1)) * inv_dy;
         const double m =
             er_f * v(i, j) + dt * (-conv + visc - eps_f * grad_p + er_f * g.y + src_v_(i, j));
         const double er_next =
@@ -301,33 +304,36 @@ GasStepReport GasSolver::correct_pressure(double dt, Field2D& us, Field2D& vs) {
   std::vector<double>& south = pressure_->south();
   Eigen::VectorXd& rhs = rhs_;
   rhs.resize(n);
+  // Products with reciprocals, not divisions, in the assembly's inner loop.
+  const double inv_dx = 1.0 / dx_, inv_dy = 1.0 / dy_, inv_dt = 1.0 / dt;
+  const double dt_dx2 = dt / (dx_ * dx_), dt_dy2 = dt / (dy_ * dy_);
   for_rows(ny, [&](int row_begin, int row_end) {
     for (int j = row_begin; j < row_end; ++j) {
       for (int i = 0; i < nx; ++i) {
         const int row = id(i, j);
         // Mass residual with the predicted velocities.
         const double flux = (eps_face_x(i + 1, j) * rho_face_x(i + 1, j) * us(i + 1, j) -
-                             eps_face_x(i, j) * rho_face_x(i, j) * us(i, j)) /
-                                dx_ +
+                             eps_face_x(i, j) * rho_face_x(i, j) * us(i, j)) *
+                                inv_dx +
                             (eps_face_y(i, j + 1) * rho_face_y(i, j + 1) * vs(i, j + 1) -
-                             eps_face_y(i, j) * rho_face_y(i, j) * vs(i, j)) /
-                                dy_;
-        rhs[row] = -((eps_next_(i, j) * rho_(i, j) - eps_old_(i, j) * rho_old_(i, j)) / dt + flux);
-        double d = eps_next_(i, j) * c / dt;
+                             eps_face_y(i, j) * rho_face_y(i, j) * vs(i, j)) *
+                                inv_dy;
+        rhs[row] = -((eps_next_(i, j) * rho_(i, j) - eps_old_(i, j) * rho_old_(i, j)) * inv_dt + flux);
+        double d = eps_next_(i, j) * c * inv_dt;
         // The coefficient of a face, dt eps_f / h^2; on an outflow face p' = 0 doubles it
         // into the diagonal.
-        auto face = [&](bool interior, bool outflow, double eps_f, double h) {
-          const double a = dt * eps_f / (h * h);
+        auto face = [&](bool interior, bool outflow, double eps_f, double dt_over_h2) {
+          const double a = eps_f * dt_over_h2;
           if (interior)
             d += a;
           else if (outflow)
             d += 2.0 * a;
           return interior ? a : 0.0;
         };
-        west[row] = face(i > 0 || periodic_x(), out[kLeft], eps_face_x(i, j), dx_);
-        face(i < nx - 1 || periodic_x(), out[kRight], eps_face_x(i + 1, j), dx_);
-        south[row] = face(j > 0 || periodic_y(), out[kBottom], eps_face_y(i, j), dy_);
-        face(j < ny - 1 || periodic_y(), out[kTop], eps_face_y(i, j + 1), dy_);
+        west[row] = face(i > 0 || periodic_x(), out[kLeft], eps_face_x(i, j), dt_dx2);
+        face(i < nx - 1 || periodic_x(), out[kRight], eps_face_x(i + 1, j), dt_dx2);
+        south[row] = face(j > 0 || periodic_y(), out[kBottom], eps_face_y(i, j), dt_dy2);
+        face(j < ny - 1 || periodic_y(), out[kTop], eps_face_y(i, j + 1), dt_dy2);
         diag[row] = d;
       }
     }

@@ -22,12 +22,17 @@ double drag_coefficient(double re) {
   return re < 1000.0 ? 24.0 / re * (1.0 + 0.15 * positive_power(re, 0.687)) : 0.44;
 }
 
+double voidage_function(double eps) { return positive_power(eps, -2.7); }
+
+double drag_per_slip(double w, double eps, double voidage, double d, const GasState& gas) {
+  const double re = particle_reynolds(eps, w, d, gas);
+  return 0.125 * kPi * d * d * drag_coefficient(re) * gas.density_kg_m3 * w * voidage;
+}
+
 Vec2 drag_force(Vec2 slip, double eps, double d, const GasState& gas) {
   const double w = norm(slip);
   if (w == 0.0) return {};
-  const double re = particle_reynolds(eps, w, d, gas);
-  return (0.125 * kPi * d * d * drag_coefficient(re) * gas.density_kg_m3 * w *
-          positive_power(eps, -2.7)) * slip;
+  return drag_per_slip(w, eps, voidage_function(eps), d, gas) * slip;
 }
 
 double shear_lift_coefficient(double re_p, double chi, double w, double d, const GasState& gas) {

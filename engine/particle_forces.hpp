@@ -18,6 +18,12 @@ double particle_reynolds(double eps, double slip_speed, double diameter_m, const
 double drag_coefficient(double re_p);
 // Eq. 2: (1/8) pi d^2 C_d rho_g |w| w eps^-2.7 (Richardson-Zaki).
 Vec2 drag_force(Vec2 slip, double eps, double diameter_m, const GasState& gas);
+// The same force in two parts, for a loop over many particles: Eq. 2's voidage function
+// eps^-2.7, which particles in one gas cell share, and the force per unit slip velocity k
+// (F = k w) at slip speed |w| > 0. drag_force(w, eps, d, gas) is
+// drag_per_slip(|w|, eps, voidage_function(eps), d, gas) w, bit for bit.
+double voidage_function(double eps);
+double drag_per_slip(double slip_speed, double eps, double voidage, double diameter_m, const GasState& gas);
 
 // Table 1, Saffman (1965) with Mei's (1992) correction, for the gradient
 // chi = d(u_y - v_y)/dx (MODEL.md 4: Re_chi = rho |chi| d^2 / (4 mu), xi = d |chi| / (2 |w|)).

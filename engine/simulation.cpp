@@ -303,17 +303,30 @@ void Simulation::apply_gas_forces() {
   // Each particle's force depends on its own state and the gas alone: the loop is shared
   // among the threads, each writing only its own particles.
   pool_->for_each_chunk(particles_.size(), [&](std::size_t begin, std::size_t end) {
+    // Slots are kept sorted by cell, so neighbours in the loop mostly share a gas cell and
+    // its voidage function (an exp and a log).
+    int voidage_cell = -1;
+    double voidage = 1.0;
     for (std::size_t i = begin; i < end; ++i) {
       const double x = particles_.x[i], y = particles_.y[i];
       const int ci = std::clamp(static_cast<int>(std::floor(x * inv_dx)), 0, nx - 1);
       const int cj = std::clamp(static_cast<int>(std::floor(y * inv_dy)), 0, ny - 1);
       const double d = 2.0 * particles_.radius[i], e = eps(ci, cj);
-    const GasNodeWeights w = gas_node_weights(lattices, x, y);
+      const GasNodeWeights w = gas_node_weights(lattices, x, y);
       const Vec2 slip = interpolate_gas_velocity(gas, w) - Vec2{particles_.vx[i], particles_.vy[i]};
-      Vec2 f = forces.drag ? drag_force(slip, e, d, state) : Vec2{};
-      // dt / tau of the explicit drag update, tau = m |w| / |F_drag| (engine/stability.hpp).
       const double speed = norm(slip);
-      drag_stiffness_[i] = speed > 0.0 ? dt * norm(f) / (particles_.mass[i] * speed) : 0.0;
+      Vec2 f;
+      // dt / tau of the explicit drag update, tau = m |w| / |F_drag| = m / k (engine/stability.hpp).
+      drag_stiffness_[i] = 0.0;
+      if (forces.drag && speed > 0.0) {
+        if (const int cell = cj * nx + ci; cell != voidage_cell) {
+          voidage_cell = cell;
+          voidage = voidage_function(e);
+        }
+        const double k = drag_per_slip(speed, e, voidage, d, state);
+        f = k * slip;
+        drag_stiffness_[i] = dt * k / particles_.mass[i];
+      }
       if (forces.needs_gradients()) {
         // Gradients only when a lift force or the torque is on (issue 3: skip what is unused).
         const GasGradients grad = gas_gradients(gas, w);

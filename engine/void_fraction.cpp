@@ -42,6 +42,11 @@ double disk_rectangle_overlap(double cx, double cy, double r, double x0, double 
          quadrant_area(ax0, by0, r);
 }
 
+double disk_area_below(double a, double r) {
+  const double t = std::clamp(a / r, -1.0, 1.0);
+  return r * r * (0.5 * std::numbers::pi + std::asin(t)) + a * std::sqrt(std::max(r * r - a * a, 0.0));
+}
+
 double void_fraction_3d(double eps_2d, PorosityModel model) {
   if (model == PorosityModel::two_d) return eps_2d;
   const double solid = std::clamp(1.0 - eps_2d, 0.0, 1.0);

@@ -117,5 +117,36 @@ TEST(Coupling, VoidFractionConservesSolidArea) {
     for (int i = 0; i < 16; ++i) EXPECT_LE(gas.void_fraction_next()(i, j), 1.0);
 }
 
+TEST(Coupling, VoidFractionIsTheExactOverlapInEveryCell) {
+  // Disks inside one cell, across one grid line, on a corner, and against the side walls
+  // and the bottom: each cell's solid area against disk_rectangle_overlap summed directly.
+  GasSolver gas(riser_grid(), GasProperties{}, GasSolverSettings{});
+  const double dx = gas.dx(), dy = gas.dy(), r = 2.5e-4;
+  ParticleArrays p;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> ux(-r, 0.08 + r), uy(-r, 0.2), near(-1.2 * r, 1.2 * r);
+  std::uniform_int_distribution<int> column(0, 16), row(0, 40);
+  for (int k = 0; k < 400; ++k) {
+    double x = ux(rng), y = uy(rng);
+    if (k % 4 == 1) x = column(rng) * dx + near(rng);  // near a vertical line
+    if (k % 4 == 2) y = row(rng) * dy + near(rng);     // near a horizontal line
+    if (k % 4 == 3) {                                  // near a corner
+      x = column(rng) * dx + near(rng);
+      y = row(rng) * dy + near(rng);
+    }
+    p.add(k, x, y, 0, 0, 0, 2 * r, 2620.0);
+  }
+  compute_void_fraction(p, PorosityModel::two_d, gas);
+  const double cell = dx * dy;
+  for (int j = 0; j < 40; ++j)
+    for (int i = 0; i < 16; ++i) {
+      double solid = 0.0;
+      for (std::size_t n = 0; n < p.size(); ++n)
+        solid += disk_rectangle_overlap(p.x[n], p.y[n], r, i * dx, j * dy, (i + 1) * dx, (j + 1) * dy);
+      // Round-off of a few disk areas in a cell's sum.
+      EXPECT_NEAR(1.0 - gas.void_fraction_next()(i, j), solid / cell, 1e-13) << "cell " << i << ", " << j;
+    }
+}
+
 }  // namespace
 }  // namespace riser

@@ -34,6 +34,19 @@ TEST(VoidFraction, AreasOverTheCellsAroundADiskSumToItsArea) {
   }
 }
 
+TEST(VoidFraction, SegmentBelowALineIsTheOverlapWithAHalfPlane) {
+  // The half plane x <= a as a rectangle far larger than the disk.
+  const double r = 0.25;
+  for (int k = -100; k <= 100; ++k) {
+    const double a = r * k / 100.0;
+    const double reference = disk_rectangle_overlap(0.0, 0.0, r, -10.0, -10.0, a, 10.0);
+    EXPECT_NEAR(disk_area_below(a, r), reference, 1e-15) << "a = " << a;
+  }
+  EXPECT_EQ(disk_area_below(-r, r), 0.0);
+  EXPECT_NEAR(disk_area_below(r, r), kPi * r * r, 1e-16);
+  EXPECT_NEAR(disk_area_below(0.0, r), 0.5 * kPi * r * r, 1e-16);
+}
+
 TEST(VoidFraction, AgreesWithMonteCarlo) {
   std::mt19937_64 rng(2);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
