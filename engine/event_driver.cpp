@@ -138,8 +138,10 @@ void EventDriver::rebuild(double horizon, bool prune) {
   if (counters_.rebuilds % kSortEvery == 0) sort_by_cell();
   f_.resize(n);
   pred_.resize(n);
-  for_each_particle([this](std::size_t begin, std::size_t end) {
+  if (prune) speed_.resize(n);
+  for_each_particle([this, prune](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
+      if (prune) speed_[i] = std::sqrt(p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i]);
       const int ix = grid_.column_of(p_.x[i]), iy = grid_.row_of(p_.y[i]);
       f_[i] = Flight{p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], now_, p_.radius[i], -1, grid_.index(ix, iy),
                      static_cast<std::int16_t>(ix), static_cast<std::int16_t>(iy), 0};
@@ -151,21 +153,22 @@ void EventDriver::rebuild(double horizon, bool prune) {
     }
   });
   head_.assign(grid_.cell_count(), -1);
-  // Linked in reverse so that each cell's list runs in slot order.
-  for (int i = n - 1; i >= 0; --i) {
-    f_[i].next = head_[f_[i].cell];
-    head_[f_[i].cell] = i;
-  }
+  // Linked in reverse so that each cell's list runs in slot order. When pruning, the same
+  // pass takes each occupied cell's fastest speed (only occupied cells are ever asked, so
+  // a cell's first particle here sets it) and the largest radius: this loop is serial,
+  // the square roots were taken in the shared one above.
   if (prune) {
-    // Only occupied cells are ever asked for their speed, so only theirs are reset.
     cell_speed_.resize(grid_.cell_count());
     largest_radius_ = 0.0;
-    for (const Flight& q : f_) {
-      cell_speed_[q.cell] = 0.0;
-      largest_radius_ = std::max(largest_radius_, q.r);
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    const int cell = f_[i].cell;
+    if (prune) {
+      cell_speed_[cell] = head_[cell] < 0 ? speed_[i] : std::max(cell_speed_[cell], speed_[i]);
+      largest_radius_ = std::max(largest_radius_, f_[i].r);
     }
-    for (const Flight& q : f_)
-      cell_speed_[q.cell] = std::max(cell_speed_[q.cell], std::sqrt(q.vx * q.vx + q.vy * q.vy));
+    f_[i].next = head_[cell];
+    head_[cell] = i;
   }
   // Every particle's first prediction from its whole neighbourhood: each writes only its
   // own, so the threads share the loop and any split gives the same predictions.
@@ -177,7 +180,7 @@ void EventDriver::rebuild(double horizon, bool prune) {
       int partner = kNoPartner;
       if (prune) {
         CellRef cells[9];
-        scan_cells(i, cells, reachable_block(q, horizon, cells), q.x, q.y, best, partner);
+        scan_cells(i, cells, reachable_block(q, speed_[i], horizon, cells), q.x, q.y, best, partner);
       } else {
         scan_block(i, q.x, q.y, best, partner);
       }
@@ -262,7 +265,7 @@ void EventDriver::scan_block(int i, double xi, double yi, double& best, int& par
   scan_cells(i, cells, count, xi, yi, best, partner);
 }
 
-int EventDriver::reachable_block(const Flight& q, double horizon, CellRef* out) const {
+int EventDriver::reachable_block(const Flight& q, double speed, double horizon, CellRef* out) const {
   // A particle j of a neighbour cell lies beyond the edge that cell shares with q's
   // (across both edges for a corner cell), so their distance is at least q's gap to that
   // edge (the larger gap, for a corner). Going straight they close it at no more than
@@ -273,7 +276,6 @@ int EventDriver::reachable_block(const Flight& q, double horizon, CellRef* out) 
   const double gap_x[3] = {q.x - q.ix * w, 0.0, (q.ix + 1) * w - q.x};
   const double gap_y[3] = {q.y - q.iy * h, 0.0, (q.iy + 1) * h - q.y};
   const double time = std::max(horizon - now_, 0.0);
-  const double speed = std::sqrt(q.vx * q.vx + q.vy * q.vy);
   const double contact = q.r + largest_radius_;
   const double slack = 1e-9 * (w + h);
   return block_cells(q.ix, q.iy, out, [&](int cell, int c, int r) {
@@ -354,7 +356,9 @@ void EventDriver::prepare(double t_end) {
   // of every particle would sort keys that the next rebuild throws away.
   const int n = static_cast<int>(p_.size());
   keys_.resize(n);
-  for (int i = 0; i < n; ++i) keys_[i] = next_time(i);
+  for_each_particle([this](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) keys_[i] = next_time(static_cast<int>(i));
+  });
   heap_.build(keys_, t_end);
   prepared_ = true;
   prepared_for_ = t_end;

@@ -192,8 +192,8 @@ class EventDriver {
   Earliest scan_lists(const Flight& qi, double xi, double yi, const int* heads, int count, Earliest best) const;
   void cell_insert(int i, int ix, int iy);
   // The occupied cells of the 3 x 3 block around q's cell that q can reach before the
-  // horizon, going straight (the neighbour's fastest particle coming straight at it).
-  int reachable_block(const Flight& q, double horizon, CellRef* out) const;
+  // horizon, going straight at its speed (the neighbour's fastest particle coming straight at it).
+  int reachable_block(const Flight& q, double speed, double horizon, CellRef* out) const;
   void cell_remove(int i);
 
   ParticleArrays& p_;
@@ -211,6 +211,7 @@ class EventDriver {
   bool pruned_ = false;  // the predictions hold only up to the last step's end
   double largest_radius_ = 0.0;      // m, at the last rebuild
   std::vector<double> cell_speed_;   // fastest particle of each occupied cell, m/s
+  std::vector<double> speed_;        // each particle's speed at a pruned rebuild, m/s
 
   std::vector<Flight> f_;
   std::vector<int> head_;  // first particle of each cell, -1 if empty
