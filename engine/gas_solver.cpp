@@ -5,6 +5,9 @@
 #include <cmath>
 #include <utility>
 #include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "engine/pressure_correction.hpp"
 
@@ -22,6 +25,34 @@ double face_value(double uu, double u, double d, ConvectionScheme scheme) {
   const double a = u - uu, b = d - u;
   return a * b > 0.0 ? u + a * b / (a + b) : u;
 }
+
+}  // namespace
+
+double upwind_face_value(double flux, double m2, double m1, double p1, double p2, ConvectionScheme scheme) {
+  return flux >= 0.0 ? face_value(m2, m1, p1, scheme) : face_value(p2, p1, m1, scheme);
+}
+
+double upwind_face_value_selected(double flux, double m2, double m1, double p1, double p2, ConvectionScheme scheme) {
+#if defined(__SSE2__)
+  const __m128d zero = _mm_setzero_pd();
+  const __m128d up = _mm_cmpge_sd(_mm_set_sd(flux), zero);  // all ones where flux >= 0
+  auto select = [](__m128d mask, double a, double b) {
+    return _mm_or_pd(_mm_and_pd(mask, _mm_set_sd(a)), _mm_andnot_pd(mask, _mm_set_sd(b)));
+  };
+  const __m128d far = select(up, m2, p2), near = select(up, m1, p1), down = select(up, p1, m1);
+  if (scheme == ConvectionScheme::upwind) return _mm_cvtsd_f64(near);
+  const __m128d a = _mm_sub_sd(near, far), b = _mm_sub_sd(down, near);
+  const __m128d ab = _mm_mul_sd(a, b);
+  // Where a b <= 0 the quotient may be 0/0; it is not chosen.
+  const __m128d limited = _mm_add_sd(near, _mm_div_sd(ab, _mm_add_sd(a, b)));
+  const __m128d smooth = _mm_cmpgt_sd(ab, zero);
+  return _mm_cvtsd_f64(_mm_or_pd(_mm_and_pd(smooth, limited), _mm_andnot_pd(smooth, near)));
+#else
+  return upwind_face_value(flux, m2, m1, p1, p2, scheme);
+#endif
+}
+
+namespace {
 
 }  // namespace
 
@@ -213,7 +244,7 @@ void GasSolver::predict_momentum(double dt, Vec2 g, Field2D& us, Field2D& vs) co
   };
   // The transported value across a face, upwind of the mass flux, with its far neighbour.
   auto pick = [&](double flux, double m2, double m1, double p1, double p2) {
-    return flux >= 0.0 ? face_value(m2, m1, p1, scheme) : face_value(p2, p1, m1, scheme);
+    return upwind_face_value_selected(flux, m2, m1, p1, p2, scheme);
   };
 
   // u faces: unknown where the side is not a prescribed-velocity boundary.

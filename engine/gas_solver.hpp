@@ -55,6 +55,15 @@ struct GasGridSpec {
 
 enum class ConvectionScheme { upwind, van_leer };
 
+// The value carried across a face by a mass flux (MODEL.md 5): upwind of the flux, with
+// van Leer's limiter over the upwind cell's far neighbour. m2, m1 | p1, p2 are the values
+// on the face's minus and plus sides, nearest inside. The selected form decides both the
+// flux's sign and the limiter's test without a branch (SSE2 masks): across the riser
+// they are coin tosses, about two mispredictions per face, most of the momentum
+// predictor's time otherwise; the same arithmetic, so the same value bit for bit.
+double upwind_face_value(double flux, double m2, double m1, double p1, double p2, ConvectionScheme scheme);
+double upwind_face_value_selected(double flux, double m2, double m1, double p1, double p2, ConvectionScheme scheme);
+
 struct GasSolverSettings {
   double tolerance = 1e-8;  // relative residual the pressure-correction solve must reach
   ConvectionScheme convection = ConvectionScheme::van_leer;

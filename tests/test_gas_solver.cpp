@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <iterator>
-#include <vector>
 #include <numbers>
+#include <random>
+#include <vector>
 
 #include "engine/gas_solver.hpp"
 
@@ -170,6 +173,44 @@ TEST(GasSolver, FreeSlipChannelKeepsThePlugFlowAndNoSlipDoesNot) {
   const auto ns = profile(K::no_slip);
   EXPECT_GT(ns[4], 1.02);  // the core speeds up as the boundary layers grow
   EXPECT_LT(ns[0], 0.98);  // and the flow next to the wall slows down
+}
+
+}  // namespace
+}  // namespace riser
+
+namespace riser {
+namespace {
+
+TEST(GasSolver, SelectedUpwindValueEqualsTheBranchingOneBitForBit) {
+  // Random fluxes and face neighbourhoods (smooth, extremal, flat), and the special cases:
+  // a zero flux, a zero or flat limiter ratio, equal neighbours.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> value(-3.0, 3.0);
+  std::uniform_int_distribution<int> pick(0, 4);
+  auto sample = [&]() {
+    switch (pick(rng)) {
+      case 0: return 0.0;
+      case 1: return 1.0;
+      default: return value(rng);
+    }
+  };
+  int limited = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double flux = sample(), m2 = sample(), m1 = sample(), p1 = sample(), p2 = sample();
+    for (ConvectionScheme scheme : {ConvectionScheme::upwind, ConvectionScheme::van_leer}) {
+      const double branching = upwind_face_value(flux, m2, m1, p1, p2, scheme);
+      const double selected = upwind_face_value_selected(flux, m2, m1, p1, p2, scheme);
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(selected), std::bit_cast<std::uint64_t>(branching))
+          << "flux " << flux << ", values " << m2 << " " << m1 << " | " << p1 << " " << p2;
+      if (scheme == ConvectionScheme::van_leer && branching != (flux >= 0.0 ? m1 : p1)) ++limited;
+    }
+  }
+  EXPECT_GT(limited, 1000);  // the limiter's branch was exercised, not only the plain upwind value
+  // Upwind of a positive flux the minus side, of a negative one the plus side.
+  EXPECT_EQ(upwind_face_value_selected(1.0, 0.0, 1.0, 2.0, 3.0, ConvectionScheme::upwind), 1.0);
+  EXPECT_EQ(upwind_face_value_selected(-1.0, 0.0, 1.0, 2.0, 3.0, ConvectionScheme::upwind), 2.0);
+  // A linear profile is carried to the face exactly: 1 + (1 * 1) / 2 = 1.5.
+  EXPECT_EQ(upwind_face_value_selected(1.0, 0.0, 1.0, 2.0, 3.0, ConvectionScheme::van_leer), 1.5);
 }
 
 }  // namespace
