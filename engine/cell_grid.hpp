@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/domain.hpp"
+#include "engine/floor_to_int.hpp"
 
 namespace riser {
 
@@ -22,10 +23,10 @@ class CellGrid {
   int cell_count() const { return nx_ * ny_; }
 
   int column_of(double x) const {
-    return std::clamp(static_cast<int>(std::floor(x * inv_lx_)), 0, nx_ - 1);
+    return std::clamp(floor_to_int(x * inv_lx_), 0, nx_ - 1);
   }
   int row_of(double y) const {
-    return std::clamp(static_cast<int>(std::floor(y * inv_ly_)), 0, ny_ - 1);
+    return std::clamp(floor_to_int(y * inv_ly_), 0, ny_ - 1);
   }
   int index(int ix, int iy) const { return iy * nx_ + ix; }
   int column(int cell) const { return cell - row(cell) * nx_; }

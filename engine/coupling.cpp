@@ -106,9 +106,8 @@ struct CellSpan {
   int i0, i1, j0, j1;
 };
 CellSpan cells_touched(const GasGridSpec& g, double dx, double dy, double cx, double cy, double r) {
-  return {static_cast<int>(std::floor((cx - r) / dx)), static_cast<int>(std::floor((cx + r) / dx)),
-          std::max(0, static_cast<int>(std::floor((cy - r) / dy))),
-          std::min(g.ny - 1, static_cast<int>(std::floor((cy + r) / dy)))};
+  return {floor_to_int((cx - r) / dx), floor_to_int((cx + r) / dx), std::max(0, floor_to_int((cy - r) / dy)),
+          std::min(g.ny - 1, floor_to_int((cy + r) / dy))};
 }
 
 int wrapped_column(const GasGridSpec& g, int i, bool wrap) {

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "engine/gas_solver.hpp"
+#include "engine/floor_to_int.hpp"
 #include "engine/particles.hpp"
 #include "engine/vec2.hpp"
 #include "engine/void_fraction.hpp"
@@ -37,7 +38,7 @@ inline NodeWeights NodeLattice::weights(double x, double y) const {
   // Bilinear weights on the lattice; indices beyond its range are folded onto its ends, or
   // wrapped on a periodic axis.
   const double s = (x - x0) * inv_hx, t = (y - y0) * inv_hy;
-  const int a = static_cast<int>(std::floor(s)), b = static_cast<int>(std::floor(t));
+  const int a = floor_to_int(s), b = floor_to_int(t);
   const double fs = std::clamp(s - a, 0.0, 1.0), ft = std::clamp(t - b, 0.0, 1.0);
   auto fold = [](int k, int lo, int hi, int wrap) {
     if (wrap > 0) return ((k % wrap) + wrap) % wrap;

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "engine/coupling.hpp"
+#include "engine/floor_to_int.hpp"
 #include "engine/particle_forces.hpp"
 #include "engine/placement.hpp"
 #include "engine/stability.hpp"
@@ -309,8 +310,8 @@ void Simulation::apply_gas_forces() {
     double voidage = 1.0;
     for (std::size_t i = begin; i < end; ++i) {
       const double x = particles_.x[i], y = particles_.y[i];
-      const int ci = std::clamp(static_cast<int>(std::floor(x * inv_dx)), 0, nx - 1);
-      const int cj = std::clamp(static_cast<int>(std::floor(y * inv_dy)), 0, ny - 1);
+      const int ci = std::clamp(floor_to_int(x * inv_dx), 0, nx - 1);
+      const int cj = std::clamp(floor_to_int(y * inv_dy), 0, ny - 1);
       const double d = 2.0 * particles_.radius[i], e = eps(ci, cj);
       const GasNodeWeights w = gas_node_weights(lattices, x, y);
       const Vec2 slip = interpolate_gas_velocity(gas, w) - Vec2{particles_.vx[i], particles_.vy[i]};

@@ -8,8 +8,10 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "engine/coupling.hpp"
+#include "engine/floor_to_int.hpp"
 
 namespace riser {
 namespace {
@@ -115,6 +117,20 @@ TEST(Coupling, VoidFractionConservesSolidArea) {
   compute_void_fraction(p, PorosityModel::hoomans3d, gas);
   for (int j = 0; j < 40; ++j)
     for (int i = 0; i < 16; ++i) EXPECT_LE(gas.void_fraction_next()(i, j), 1.0);
+}
+
+TEST(Coupling, FloorToIntIsStdFloor) {
+  // Integers, their neighbours in the last bit, halves, signed zeros, across the range the
+  // cells and nodes use and beyond.
+  std::vector<double> values = {0.0, -0.0, 0.5, -0.5, 1e-300, -1e-300, 2147483647.0, -2147483648.0};
+  for (int k = -1000; k <= 1000; ++k) {
+    const double v = k;
+    values.insert(values.end(), {v, std::nextafter(v, -1e9), std::nextafter(v, 1e9), v + 0.5, v / 7.0});
+  }
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> wide(-1e9, 1e9);
+  for (int k = 0; k < 10000; ++k) values.push_back(wide(rng));
+  for (double v : values) EXPECT_EQ(floor_to_int(v), static_cast<int>(std::floor(v))) << v;
 }
 
 TEST(Coupling, VoidFractionIsTheExactOverlapInEveryCell) {
