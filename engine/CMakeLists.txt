@@ -18,6 +18,7 @@ add_library(riser_engine STATIC
   particle_forces.cpp
   placement.cpp
   pressure_correction.cpp
+  split_band_solver.cpp
   run_recorder.cpp
   scene_loader.cpp
   simulation.cpp

@@ -45,7 +45,7 @@ namespace {
 // fixes the half-bandwidth at compile time (the riser's 8, 16 or 32 cells across); K = 0
 // handles any, one column at a time.
 template <int K>
-void band_triangular_solves(const double* factor, const double* inv_diag, int n, int kd, double* x) {
+void band_forward(const double* factor, const double* inv_diag, int n, int kd, double* x) {
   using Dynamic = Eigen::Map<const Eigen::VectorXd>;
   const int ld = kd + 1;
   auto column = [&](int j) { return factor + static_cast<std::size_t>(j) * ld; };
@@ -81,9 +81,16 @@ void band_triangular_solves(const double* factor, const double* inv_diag, int n,
     const int len = std::min(kd, n - 1 - j);
     Eigen::Map<Eigen::VectorXd>(x + j + 1, len) -= x[j] * Dynamic(col + 1, len);
   }
+}
+
+template <int K>
+void band_backward(const double* factor, const double* inv_diag, int n, int kd, double* x) {
+  using Dynamic = Eigen::Map<const Eigen::VectorXd>;
+  const int ld = kd + 1;
+  auto column = [&](int j) { return factor + static_cast<std::size_t>(j) * ld; };
   // Backward, L^T x = y: the last columns one by one (their bands are cut by the end of
   // the matrix), then blocks of four.
-  j = n - 1;
+  int j = n - 1;
   for (; j >= 0 && (K <= 3 || j + K > n - 1); --j) {
     const double* col = column(j);
     const int len = std::min(kd, n - 1 - j);
@@ -121,14 +128,28 @@ void band_triangular_solves(const double* factor, const double* inv_diag, int n,
 
 }  // namespace
 
-void BandedSpdSolver::solve_in_place(std::span<double> b) const {
+void BandedSpdSolver::forward_in_place(std::span<double> b) const {
   // The riser's grids are 8, 16 or 32 cells across.
   switch (kd_) {
-    case 8: band_triangular_solves<8>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
-    case 16: band_triangular_solves<16>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
-    case 32: band_triangular_solves<32>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
-    default: band_triangular_solves<0>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
+    case 8: band_forward<8>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
+    case 16: band_forward<16>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
+    case 32: band_forward<32>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
+    default: band_forward<0>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
   }
+}
+
+void BandedSpdSolver::backward_in_place(std::span<double> b) const {
+  switch (kd_) {
+    case 8: band_backward<8>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
+    case 16: band_backward<16>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
+    case 32: band_backward<32>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
+    default: band_backward<0>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
+  }
+}
+
+void BandedSpdSolver::solve_in_place(std::span<double> b) const {
+  forward_in_place(b);
+  backward_in_place(b);
 }
 
 void BandedSpdSolver::multiply(std::span<const double> x, std::span<double> y) const {

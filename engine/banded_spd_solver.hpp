@@ -27,6 +27,11 @@ class BandedSpdSolver {
   bool factorize();
   // Solves A x = b with the factorisation; b is overwritten with x.
   void solve_in_place(std::span<double> b) const;
+  // Its two halves: L y = b, then L^T x = y.
+  void forward_in_place(std::span<double> b) const;
+  void backward_in_place(std::span<double> b) const;
+  // L(row, col) of the factor, col <= row <= col + half_bandwidth.
+  double factor_entry(int row, int col) const { return factor_[index(row, col)]; }
   // y = A x with the assembled (not the factorised) matrix.
   void multiply(std::span<const double> x, std::span<double> y) const;
 

@@ -88,6 +88,11 @@ GasSolver::GasSolver(const GasGridSpec& grid, const GasProperties& gas,
   apply_velocity_boundaries(u_, v_);
 }
 
+void GasSolver::set_worker_pool(WorkerPool* pool) {
+  pool_ = pool;
+  pressure_->set_worker_pool(pool);
+}
+
 void GasSolver::initialize(Vec2 superficial) {
   apply_scalar_boundaries(eps_next_, false);
   eps_ = eps_next_;

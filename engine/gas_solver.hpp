@@ -121,7 +121,7 @@ class GasSolver {
 
   // Threads to share the row loops with (none: the caller alone). Results do not depend
   // on it: every row is computed alone and maxima are taken over rows.
-  void set_worker_pool(WorkerPool* pool) { pool_ = pool; }
+  void set_worker_pool(WorkerPool* pool);
 
   // The pressure solver's work so far.
   const PressureCorrection& pressure_correction() const { return *pressure_; }

@@ -1,12 +1,14 @@
 #include "engine/pressure_correction.hpp"
 
 #include <algorithm>
+#include <span>
 #include <stdexcept>
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #include "engine/banded_spd_solver.hpp"
+#include "engine/split_band_solver.hpp"
 
 namespace riser {
 namespace {
@@ -21,18 +23,27 @@ constexpr int kMaxStaleIterations = 8;
 
 }  // namespace
 
-// Without a periodic wrap in y the operator is banded with half-bandwidth nx and LAPACK's
-// band Cholesky factorises it; with one, the first and last rows couple and Eigen's sparse
-// LDL^T does (natural ordering: a fill-reducing permutation would only cost time here).
+// Without a periodic wrap in y the operator is banded with half-bandwidth nx: split by its
+// middle grid row, its halves are factorised by LAPACK's band Cholesky and solved side by
+// side on the two threads (engine/split_band_solver.hpp; the triangular solves are
+// latency-bound, so halving their length halves their time). With a wrap, the first and
+// last rows couple and Eigen's sparse LDL^T factorises it (natural ordering: a
+// fill-reducing permutation would only cost time here). Grids of fewer than three rows
+// keep one band.
 struct PressureCorrection::Factor {
-  bool banded = true;
+  enum class Kind { band, split_band, sparse } kind = Kind::band;
   BandedSpdSolver band;
+  SplitBandSolver split;
   Eigen::SparseMatrix<double> matrix;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt;
 
-  void apply_inverse(Eigen::VectorXd& x) const {
-    if (banded) band.solve_in_place({x.data(), static_cast<std::size_t>(x.size())});
-    else x = ldlt.solve(x);
+  void apply_inverse(Eigen::VectorXd& x, WorkerPool* pool) const {
+    const std::span<double> v{x.data(), static_cast<std::size_t>(x.size())};
+    switch (kind) {
+      case Kind::band: band.solve_in_place(v); break;
+      case Kind::split_band: split.solve_in_place(v, pool); break;
+      case Kind::sparse: x = ldlt.solve(x); break;
+    }
   }
 };
 
@@ -69,8 +80,10 @@ void PressureCorrection::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) 
 void PressureCorrection::factorise() {
   if (!factor_) {
     factor_ = std::make_unique<Factor>();
-    factor_->banded = !periodic_y_;
-    if (factor_->banded) factor_->band = BandedSpdSolver(n_, nx_);
+    using Kind = Factor::Kind;
+    factor_->kind = periodic_y_ ? Kind::sparse : (ny_ >= 3 ? Kind::split_band : Kind::band);
+    if (factor_->kind == Kind::band) factor_->band = BandedSpdSolver(n_, nx_);
+    if (factor_->kind == Kind::split_band) factor_->split = SplitBandSolver(nx_, ny_);
   }
   Factor& f = *factor_;
   // Each face once: (row, its west neighbour) and (row, its south neighbour), stored in
@@ -90,10 +103,15 @@ void PressureCorrection::factorise() {
         }
       }
   };
-  if (f.banded) {
+  if (f.kind == Factor::Kind::band) {
     f.band.clear();
     for_each_entry([&](int r, int c, double v) { f.band.add_lower(r, c, v); });
     if (!f.band.factorize()) throw std::runtime_error("gas: the pressure-correction operator is not positive definite");
+  } else if (f.kind == Factor::Kind::split_band) {
+    f.split.clear();
+    for_each_entry([&](int r, int c, double v) { f.split.add_lower(r, c, v); });
+    if (!f.split.factorize(pool_))
+      throw std::runtime_error("gas: the pressure-correction operator is not positive definite");
   } else {
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(3 * static_cast<std::size_t>(n_));
@@ -119,14 +137,14 @@ PressureSolveReport PressureCorrection::solve_direct(const Eigen::VectorXd& b, d
   PressureSolveReport rep;
   const double b_norm = std::max(b.norm(), 1e-300);
   x = b;
-  factor_->apply_inverse(x);
+  factor_->apply_inverse(x, pool_);
   Eigen::VectorXd &ax = ap_, &r = r_;
   multiply(x, ax);
   r = b - ax;
   rep.preconditioner_solves = 1;
   rep.relative_residual = r.norm() / b_norm;
   while (rep.relative_residual > tolerance && rep.preconditioner_solves < 4) {
-    factor_->apply_inverse(r);
+    factor_->apply_inverse(r, pool_);
     x += r;
     multiply(x, ax);
     r = b - ax;
@@ -159,7 +177,7 @@ PressureSolveReport PressureCorrection::solve_counted(const Eigen::VectorXd& b, 
   Eigen::VectorXd &r = r_, &z = z_, &ap = ap_, &p = p_;
   r = b;
   z = b;
-  factor_->apply_inverse(z);
+  factor_->apply_inverse(z, pool_);
   rep.preconditioner_solves = 1;
   p = z;
   double rz = r.dot(z);
@@ -177,7 +195,7 @@ PressureSolveReport PressureCorrection::solve_counted(const Eigen::VectorXd& b, 
     }
     if (it == kMaxStaleIterations) break;
     z = r;
-    factor_->apply_inverse(z);
+    factor_->apply_inverse(z, pool_);
     ++rep.preconditioner_solves;
     const double rz_next = r.dot(z);
     p = z + (rz_next / rz) * p;

@@ -12,6 +12,8 @@
 #include <memory>
 #include <vector>
 
+#include "engine/worker_pool.hpp"
+
 #include "engine/checkpoint_io.hpp"
 
 namespace riser {
@@ -35,6 +37,10 @@ class PressureCorrection {
   std::vector<double>& diag() { return diag_; }
   std::vector<double>& west() { return west_; }
   std::vector<double>& south() { return south_; }
+
+  // Threads for the factorisation and the triangular solves (none: the caller alone). The
+  // split of the operator does not depend on it, so neither do the results.
+  void set_worker_pool(WorkerPool* pool) { pool_ = pool; }
 
   // Solves A x = b to the relative residual `tolerance`.
   PressureSolveReport solve(const Eigen::VectorXd& b, double tolerance, Eigen::VectorXd& x);
@@ -66,6 +72,7 @@ class PressureCorrection {
   std::unique_ptr<Factor> factor_;
   Eigen::VectorXd r_, z_, p_, ap_;  // scratch of the iterations
   bool refactorise_next_ = false;
+  WorkerPool* pool_ = nullptr;
   std::uint64_t factorisations_ = 0, solves_ = 0, calls_ = 0;
 };
 

@@ -9,6 +9,8 @@
 
 #include "engine/banded_spd_solver.hpp"
 #include "engine/pressure_correction.hpp"
+#include "engine/split_band_solver.hpp"
+#include "engine/worker_pool.hpp"
 
 namespace {
 
@@ -98,6 +100,74 @@ TEST(BandedSpdSolver, ReportsAMatrixThatIsNotPositiveDefinite) {
   band.add_lower(1, 1, 1.0);
   band.add_lower(2, 2, 1.0);
   EXPECT_FALSE(band.factorize());
+}
+
+// The five-point operator of an nx x ny grid, numbered row by row, with random positive
+// face couplings, in the split solver and in a dense reference.
+struct SplitCase {
+  int nx, ny;
+  bool threaded;
+};
+class SplitBandSolverGrids : public ::testing::TestWithParam<SplitCase> {};
+
+TEST_P(SplitBandSolverGrids, SolvesTheGridOperatorLikeADenseCholesky) {
+  const auto [nx, ny, threaded] = GetParam();
+  const int n = nx * ny;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> coupling(0.1, 1.0);
+  riser::SplitBandSolver split(nx, ny);
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+  auto add = [&](int r, int c, double v) {
+    split.add_lower(r, c, v);
+    a(r, c) += v;
+    if (r != c) a(c, r) += v;
+  };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int r = j * nx + i;
+      double d = 0.05;  // a little compressibility, as the gas's c eps / dt
+      if (i > 0) {
+        const double w = coupling(rng);
+        add(r, r - 1, -w);
+        d += w;
+        a(r - 1, r - 1) += w;
+        split.add_lower(r - 1, r - 1, w);
+      }
+      if (j > 0) {
+        const double w = coupling(rng);
+        add(r, r - nx, -w);
+        d += w;
+        a(r - nx, r - nx) += w;
+        split.add_lower(r - nx, r - nx, w);
+      }
+      add(r, r, d);
+    }
+  riser::WorkerPool pool(threaded ? 2 : 1);
+  ASSERT_TRUE(split.factorize(threaded ? &pool : nullptr));
+  const Eigen::VectorXd b = random_rhs(n, rng);
+  Eigen::VectorXd x = b;
+  split.solve_in_place({x.data(), static_cast<std::size_t>(n)}, threaded ? &pool : nullptr);
+  const Eigen::VectorXd ref = a.ldlt().solve(b);
+  // Both are backward stable; the operator's condition number (about the grid's size
+  // squared over the compressibility) bounds how far apart they may be.
+  EXPECT_LT((x - ref).norm() / ref.norm(), 1e-11);
+  EXPECT_LT((a * x - b).norm() / b.norm(), 1e-13);
+}
+
+// Odd and even row counts (the separator in the middle or just above it), the riser's
+// 16 across with the paired solves, and the fewest rows a split allows.
+INSTANTIATE_TEST_SUITE_P(Grids, SplitBandSolverGrids,
+                         ::testing::Values(SplitCase{16, 40, true}, SplitCase{16, 41, false}, SplitCase{7, 30, true},
+                                           SplitCase{5, 3, false}, SplitCase{8, 64, true}));
+
+TEST(SplitBandSolver, ReportsAMatrixThatIsNotPositiveDefinite) {
+  // Positive definite halves, an indefinite separator: the Schur complement's Cholesky fails.
+  riser::SplitBandSolver split(1, 3);
+  split.add_lower(0, 0, 1.0);
+  split.add_lower(1, 0, 2.0);
+  split.add_lower(1, 1, 1.0);
+  split.add_lower(2, 2, 1.0);
+  EXPECT_FALSE(split.factorize(nullptr));
 }
 
 struct Sides {
