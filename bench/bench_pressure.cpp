@@ -7,6 +7,8 @@
 
 #include "engine/banded_spd_solver.hpp"
 #include "engine/pressure_correction.hpp"
+#include "engine/split_band_solver.hpp"
+#include "engine/worker_pool.hpp"
 
 namespace {
 
@@ -56,6 +58,41 @@ void BM_BandSolve(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BandSolve)->Unit(benchmark::kMicrosecond);
+
+// The same operator split by its middle row (engine/split_band_solver.hpp), its halves on
+// Arg threads; wall time, since the second thread's work is the point.
+riser::SplitBandSolver riser_split() {
+  riser::SplitBandSolver split(kNx, kNy);
+  const double a = 4.0;
+  for (int j = 0; j < kNy; ++j)
+    for (int i = 0; i < kNx; ++i) {
+      const int r = j * kNx + i;
+      split.add_lower(r, r, 4.0 * a + 0.1);
+      if (i > 0) split.add_lower(r, r - 1, -a);
+      if (j > 0) split.add_lower(r, r - kNx, -a);
+    }
+  return split;
+}
+
+void BM_SplitBandFactorise(benchmark::State& state) {
+  riser::WorkerPool pool(static_cast<int>(state.range(0)));
+  riser::SplitBandSolver split = riser_split();
+  for (auto _ : state) benchmark::DoNotOptimize(split.factorize(&pool));
+}
+BENCHMARK(BM_SplitBandFactorise)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+void BM_SplitBandSolve(benchmark::State& state) {
+  riser::WorkerPool pool(static_cast<int>(state.range(0)));
+  riser::SplitBandSolver split = riser_split();
+  split.factorize(&pool);
+  std::vector<double> x(kNx * kNy);
+  for (auto _ : state) {
+    std::fill(x.begin(), x.end(), 1.0);
+    split.solve_in_place(x, &pool);
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+BENCHMARK(BM_SplitBandSolve)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 // Arg: the change of the void-fraction phase per step (0: a fixed operator).
 void BM_PressureCorrectionSolve(benchmark::State& state) {
