@@ -128,11 +128,14 @@ AreaShare area_share(const GasGridSpec& g, double dx, double dy, bool wrap, doub
   }
   // Across one grid line, within one row or one column: the segment on one side and the
   // rest of the disk on the other.
-  const bool in_row = c.j0 == c.j1 && cy - r >= c.j0 * dy && cy + r < (c.j0 + 1) * dy;
-  const bool in_column = c.i0 == c.i1;
-  if ((in_row && c.i1 == c.i0 + 1) || (in_column && c.j1 == c.j0 + 1 && cy - r >= c.j0 * dy && cy + r < (c.j1 + 1) * dy)) {
+  const bool across_column_line =
+      c.i1 == c.i0 + 1 && c.j0 == c.j1 && cy - r >= c.j0 * dy && cy + r < (c.j0 + 1) * dy;
+  const bool across_row_line =
+      c.i0 == c.i1 && c.j1 == c.j0 + 1 && cy - r >= c.j0 * dy && cy + r < (c.j1 + 1) * dy;
+  if (across_column_line || across_row_line) {
     const double whole = std::numbers::pi * r * r;
-    const double first = in_row ? disk_area_below(c.i1 * dx - cx, r) : disk_area_below(c.j1 * dy - cy, r);
+    const double first =
+        across_column_line ? disk_area_below(c.i1 * dx - cx, r) : disk_area_below(c.j1 * dy - cy, r);
     const int columns[2] = {wrapped_column(g, c.i0, wrap), wrapped_column(g, c.i1, wrap)};
     const int rows[2] = {c.j0, c.j1};
     const double areas[2] = {first, whole - first};
