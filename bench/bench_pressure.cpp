@@ -28,18 +28,21 @@ void fill_stencil(riser::PressureCorrection& pc, double phase) {
     }
 }
 
-riser::BandedSpdSolver riser_band() {
-  riser::BandedSpdSolver band(kNx * kNy, kNx);
+// The riser grid's five-point operator, added entry by entry into a band solver or a split one.
+template <class Solver>
+Solver riser_operator(Solver solver) {
   const double a = 4.0;
   for (int j = 0; j < kNy; ++j)
     for (int i = 0; i < kNx; ++i) {
       const int r = j * kNx + i;
-      band.add_lower(r, r, 4.0 * a + 0.1);
-      if (i > 0) band.add_lower(r, r - 1, -a);
-      if (j > 0) band.add_lower(r, r - kNx, -a);
+      solver.add_lower(r, r, 4.0 * a + 0.1);
+      if (i > 0) solver.add_lower(r, r - 1, -a);
+      if (j > 0) solver.add_lower(r, r - kNx, -a);
     }
-  return band;
+  return solver;
 }
+
+riser::BandedSpdSolver riser_band() { return riser_operator(riser::BandedSpdSolver(kNx * kNy, kNx)); }
 
 void BM_BandFactorise(benchmark::State& state) {
   riser::BandedSpdSolver band = riser_band();
@@ -61,18 +64,7 @@ BENCHMARK(BM_BandSolve)->Unit(benchmark::kMicrosecond);
 
 // The same operator split by its middle row (engine/split_band_solver.hpp), its halves on
 // Arg threads; wall time, since the second thread's work is the point.
-riser::SplitBandSolver riser_split() {
-  riser::SplitBandSolver split(kNx, kNy);
-  const double a = 4.0;
-  for (int j = 0; j < kNy; ++j)
-    for (int i = 0; i < kNx; ++i) {
-      const int r = j * kNx + i;
-      split.add_lower(r, r, 4.0 * a + 0.1);
-      if (i > 0) split.add_lower(r, r - 1, -a);
-      if (j > 0) split.add_lower(r, r - kNx, -a);
-    }
-  return split;
-}
+riser::SplitBandSolver riser_split() { return riser_operator(riser::SplitBandSolver(kNx, kNy)); }
 
 void BM_SplitBandFactorise(benchmark::State& state) {
   riser::WorkerPool pool(static_cast<int>(state.range(0)));

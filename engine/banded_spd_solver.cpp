@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <stdexcept>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -126,25 +127,26 @@ void band_backward(const double* factor, const double* inv_diag, int n, int kd, 
   }
 }
 
-}  // namespace
-
-void BandedSpdSolver::forward_in_place(std::span<double> b) const {
-  // The riser's grids are 8, 16 or 32 cells across.
-  switch (kd_) {
-    case 8: band_forward<8>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
-    case 16: band_forward<16>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
-    case 32: band_forward<32>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
-    default: band_forward<0>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
+// Calls body(std::integral_constant<int, K>) with the width fixed at compile time for the
+// riser's grids, 8, 16 or 32 cells across, and K = 0 (any width) otherwise.
+template <class Body>
+void with_fixed_width(int kd, Body&& body) {
+  switch (kd) {
+    case 8: body(std::integral_constant<int, 8>{}); break;
+    case 16: body(std::integral_constant<int, 16>{}); break;
+    case 32: body(std::integral_constant<int, 32>{}); break;
+    default: body(std::integral_constant<int, 0>{}); break;
   }
 }
 
+}  // namespace
+
+void BandedSpdSolver::forward_in_place(std::span<double> b) const {
+  with_fixed_width(kd_, [&](auto k) { band_forward<k()>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); });
+}
+
 void BandedSpdSolver::backward_in_place(std::span<double> b) const {
-  switch (kd_) {
-    case 8: band_backward<8>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
-    case 16: band_backward<16>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
-    case 32: band_backward<32>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
-    default: band_backward<0>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); break;
-  }
+  with_fixed_width(kd_, [&](auto k) { band_backward<k()>(factor_.data(), inv_diag_.data(), n_, kd_, b.data()); });
 }
 
 void BandedSpdSolver::solve_in_place(std::span<double> b) const {
