@@ -234,6 +234,12 @@ void PressureCorrection::restore(ByteReader& r) {
     r.fail("the pressure stencil", "its size differs from the grid's");
   for (double v : d)
     if (!(v > 0.0)) r.fail("the pressure stencil", "a diagonal that is not positive");
+  // A coupling across a side that does not wrap would leave the band (and the split).
+  for (int j = 0; j < ny_; ++j)
+    if (!periodic_x_ && w[static_cast<std::size_t>(j) * nx_] != 0.0)
+      r.fail("the pressure stencil", "a coupling across a side wall");
+  for (int i = 0; i < nx_ && !periodic_y_; ++i)
+    if (s[static_cast<std::size_t>(i)] != 0.0) r.fail("the pressure stencil", "a coupling across the bottom");
   // Refactorising the saved stencil reproduces the factor bit for bit.
   const std::vector<double> current_d = diag_, current_w = west_, current_s = south_;
   diag_ = std::move(d);
