@@ -26,6 +26,8 @@ EventDriver::EventDriver(ParticleArrays& particles, EventDriverSettings settings
   height_ = dom.height;
   periodic_x_ = dom.periodic_x();
   periodic_y_ = dom.periodic_y();
+  // Along a periodic axis of one or two cells the cells before and after one coincide.
+  pairs_once_ = (!periodic_x_ || grid_.nx() >= 3) && (!periodic_y_ || grid_.ny() >= 3);
 }
 
 void EventDriver::build_neighbour_tables() {
@@ -170,6 +172,12 @@ void EventDriver::rebuild(double horizon, bool prune) {
     f_[i].next = head_[cell];
     head_[cell] = i;
   }
+  if (prune && pairs_once_) {
+    predict_pairs_once(horizon);
+    needs_rebuild_ = false;
+    ++counters_.rebuilds;
+    return;
+  }
   // Every particle's first prediction from its whole neighbourhood: each writes only its
   // own, so the threads share the loop and any split gives the same predictions.
   auto predict_range = [this, horizon, prune](std::size_t begin, std::size_t end) {
@@ -197,6 +205,96 @@ void EventDriver::rebuild(double horizon, bool prune) {
   for_each_particle(predict_range);
   needs_rebuild_ = false;
   ++counters_.rebuilds;
+}
+
+void EventDriver::predict_pairs_once(double horizon) {
+  // A pruned rebuild tests each pair once, from the particle whose cell comes first (its
+  // own cell's later slots and the four cells after it in the grid), and offers the time
+  // to both. The earlier of two offers wins, the lower partner slot on a tie, so that the
+  // order of the offers, and with it the split among the threads, does not matter. Offers
+  // to a slot of another thread's range wait in this thread's list until the loop ends.
+  const std::size_t n = f_.size();
+  const std::size_t parts = pool_ ? static_cast<std::size_t>(pool_->threads()) : 1;
+  foreign_offers_.resize(parts);
+  for (auto& offers : foreign_offers_) offers.clear();
+  for_each_particle([this](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      pred_[i].event_time = kNever;
+      pred_[i].partner = kNoPartner;
+    }
+  });
+  auto offer = [this](int j, double time, int partner) {
+    Prediction& q = pred_[j];
+    if (time < q.event_time || (time == q.event_time && partner < q.partner)) {
+      q.event_time = time;
+      q.partner = partner;
+    }
+  };
+  for_each_particle([&](std::size_t begin, std::size_t end) {
+    std::size_t part = 0;
+    while (part + 1 < parts && n * (part + 1) / parts <= begin) ++part;
+    std::vector<PairOffer>& foreign = foreign_offers_[part];
+    const Flight* f = f_.data();
+    const double now = now_;
+    for (std::size_t k = begin; k < end; ++k) {
+      const int i = static_cast<int>(k);
+      const Flight& qi = f[i];
+      CellRef cells[4];
+      const int count = reachable_forward_cells(qi, speed_[i], horizon, cells);
+      auto test = [&](int j, double xs, double ys) {
+        const Flight& q = f[j];
+        const double t = now + pair_contact_time(xs - q.x, ys - q.y, qi.vx - q.vx, qi.vy - q.vy, qi.r + q.r);
+        if (t == kNever) return;  // most pairs never meet
+        offer(i, t, j);
+        if (static_cast<std::size_t>(j) >= begin && static_cast<std::size_t>(j) < end)
+          offer(j, t, i);
+        else
+          foreign.push_back({j, i, t});
+      };
+      // Every particle's clock is now: no flight to extrapolate.
+      for (int j = qi.next; j >= 0; j = f[j].next) test(j, qi.x, qi.y);
+      for (int c = 0; c < count; ++c)
+        for (int j = head_[cells[c].cell]; j >= 0; j = f[j].next)
+          test(j, qi.x + cells[c].shift_x, qi.y + cells[c].shift_y);
+    }
+  });
+  for (const auto& offers : foreign_offers_)
+    for (const PairOffer& o : offers) offer(o.slot, o.time, o.partner);
+  for_each_particle([this](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const int i = static_cast<int>(k);
+      Prediction& pr = pred_[i];
+      pr.cross_time = kNever;
+      pr.partner_count = 0;
+      pr.cross_dir = 0;
+      predict_wall(i, f_[i].x, f_[i].y);
+      predict_crossing(i);
+    }
+  });
+}
+
+int EventDriver::reachable_forward_cells(const Flight& q, double speed, double horizon, CellRef* out) const {
+  // The four neighbour cells after q's in the grid's order (right; and the row above),
+  // occupied and within reach as in reachable_block.
+  static constexpr int kForward[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+  const double w = grid_.cell_width(), h = grid_.cell_height();
+  const double gap_x[3] = {q.x - q.ix * w, 0.0, (q.ix + 1) * w - q.x};
+  const double gap_y[3] = {q.y - q.iy * h, 0.0, (q.iy + 1) * h - q.y};
+  const double time = std::max(horizon - now_, 0.0);
+  const double contact = q.r + largest_radius_;
+  const double slack = 1e-9 * (w + h);
+  const Axis* cols = &column_nb_[3 * q.ix];
+  const Axis* rows = &row_nb_[3 * q.iy];
+  int count = 0;
+  for (const auto& d : kForward) {
+    const int c = d[0] + 1, r = d[1] + 1;
+    const bool on_grid = (rows[r].index >= 0) & (cols[c].index >= 0);
+    const int cell = on_grid ? rows[r].index + cols[c].index : 0;
+    out[count] = {cell, cols[c].shift, rows[r].shift};
+    count += on_grid && head_[cell] >= 0 &&
+             std::max(gap_x[c], gap_y[r]) <= contact + (speed + cell_speed_[cell]) * time + slack;
+  }
+  return count;
 }
 
 void EventDriver::consider(int i, int partner, double time) {

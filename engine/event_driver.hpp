@@ -194,6 +194,17 @@ class EventDriver {
   // The occupied cells of the 3 x 3 block around q's cell that q can reach before the
   // horizon, going straight at its speed (the neighbour's fastest particle coming straight at it).
   int reachable_block(const Flight& q, double speed, double horizon, CellRef* out) const;
+  // The same for the four cells after q's (half the block: each pair is tested once).
+  int reachable_forward_cells(const Flight& q, double speed, double horizon, CellRef* out) const;
+  // A pruned rebuild's pair predictions, each pair tested once (needs three or more cells
+  // along a periodic axis, so that the cells before and after one are distinct).
+  void predict_pairs_once(double horizon);
+  struct PairOffer {
+    int slot, partner;
+    double time;
+  };
+  bool pairs_once_ = false;
+  std::vector<std::vector<PairOffer>> foreign_offers_;  // per thread of a rebuild
   void cell_remove(int i);
 
   ParticleArrays& p_;

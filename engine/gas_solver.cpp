@@ -219,34 +219,64 @@ void GasSolver::apply_velocity_boundaries(Field2D& u, Field2D& v) const {
   }
 }
 
-void GasSolver::predict_momentum(double dt, Vec2 g, Field2D& us, Field2D& vs) const {
+void GasSolver::cache_transport_fields() {
+  // Each cell's and corner's terms are shared by the faces around them (a corner's shear
+  // stress by four), so they are computed once here rather than once per face. The same
+  // expressions as before, so the same bits.
   const int nx = grid_.nx, ny = grid_.ny;
   const double mu = gas_.viscosity_pa_s;
+  const double inv_dx = 1.0 / dx_, inv_dy = 1.0 / dy_;
+  const Field2D &u = u_, &v = v_;
+  if (er_cell_.nx() != nx || er_cell_.ny() != ny) {
+    er_cell_ = Field2D(nx, ny);
+    eps_sxx_ = Field2D(nx, ny);
+    eps_syy_ = Field2D(nx, ny);
+    er_corner_ = Field2D(nx + 1, ny + 1);
+    eps_sxy_ = Field2D(nx + 1, ny + 1);
+  }
+  {
+    const std::vector<double>& e = eps_old_.values();
+    const std::vector<double>& r = rho_old_.values();
+    std::vector<double>& er = er_cell_.values();
+    for (std::size_t k = 0; k < er.size(); ++k) er[k] = e[k] * r[k];
+  }
+  auto div = [&](int i, int j) {
+    return (u(i + 1, j) - u(i, j)) * inv_dx + (v(i, j + 1) - v(i, j)) * inv_dy;
+  };
+  // Rows -1..ny of cells (ghosts included: the faces next to a side read them) and rows
+  // 0..ny of corners, shared among the threads.
+  for_rows(ny + 2, [&](int row_begin, int row_end) {
+    for (int j = row_begin - 1; j < row_end - 1; ++j) {
+      // Newtonian stress (MODEL.md 5): sigma = mu (grad u + grad u^T - 2/3 div u I), times
+      // the cell's eps for div(eps sigma) (Eq. 10).
+      for (int i = -1; i <= nx; ++i) {
+        const double d = div(i, j);
+        eps_sxx_(i, j) = eps_old_(i, j) * (mu * (2.0 * (u(i + 1, j) - u(i, j)) * inv_dx - 2.0 / 3.0 * d));
+        eps_syy_(i, j) = eps_old_(i, j) * (mu * (2.0 * (v(i, j + 1) - v(i, j)) * inv_dy - 2.0 / 3.0 * d));
+      }
+      if (j < 0) continue;
+      // Corners at (i dx, j dy): averages of the four cells around, and the shear stress.
+      for (int i = 0; i <= nx; ++i) {
+        er_corner_(i, j) =
+            0.25 * (er_cell_(i - 1, j - 1) + er_cell_(i, j - 1) + er_cell_(i - 1, j) + er_cell_(i, j));
+        const double eps_corner =
+            0.25 * (eps_old_(i - 1, j - 1) + eps_old_(i, j - 1) + eps_old_(i - 1, j) + eps_old_(i, j));
+        eps_sxy_(i, j) = eps_corner * (mu * ((u(i, j) - u(i, j - 1)) * inv_dy + (v(i, j) - v(i - 1, j)) * inv_dx));
+      }
+    }
+  });
+}
+
+void GasSolver::predict_momentum(double dt, Vec2 g, Field2D& us, Field2D& vs) {
+  const int nx = grid_.nx, ny = grid_.ny;
   const auto scheme = settings_.convection;
   const Field2D &u = u_, &v = v_, &p = p_;
   // Reciprocals of the spacings: about twenty divisions per face otherwise, which were
   // most of the predictor's time (docs/performance.md).
   const double inv_dx = 1.0 / dx_, inv_dy = 1.0 / dy_;
-  auto er = [&](int i, int j) { return eps_old_(i, j) * rho_old_(i, j); };
-  auto corner = [&](const Field2D& f, int i, int j) {  // at (i dx, j dy)
-    return 0.25 * (f(i - 1, j - 1) + f(i, j - 1) + f(i - 1, j) + f(i, j));
-  };
-  auto er_corner = [&](int i, int j) {
-    return 0.25 * (er(i - 1, j - 1) + er(i, j - 1) + er(i - 1, j) + er(i, j));
-  };
-  auto div = [&](int i, int j) {
-    return (u(i + 1, j) - u(i, j)) * inv_dx + (v(i, j + 1) - v(i, j)) * inv_dy;
-  };
-  // Newtonian stress (MODEL.md 5): sigma = mu (grad u + grad u^T - 2/3 div u I).
-  auto sxx = [&](int i, int j) {
-    return mu * (2.0 * (u(i + 1, j) - u(i, j)) * inv_dx - 2.0 / 3.0 * div(i, j));
-  };
-  auto syy = [&](int i, int j) {
-    return mu * (2.0 * (v(i, j + 1) - v(i, j)) * inv_dy - 2.0 / 3.0 * div(i, j));
-  };
-  auto sxy = [&](int i, int j) {
-    return mu * ((u(i, j) - u(i, j - 1)) * inv_dy + (v(i, j) - v(i - 1, j)) * inv_dx);
-  };
+  cache_transport_fields();
+  const Field2D &er = er_cell_, &er_corner = er_corner_;
+  const Field2D &eps_sxx = eps_sxx_, &eps_syy = eps_syy_, &eps_sxy = eps_sxy_;
   // The transported value across a face, upwind of the mass flux, with its far neighbour.
   auto pick = [&](double flux, double m2, double m1, double p1, double p2) {
     return upwind_face_value_selected(flux, m2, m1, p1, p2, scheme);
@@ -271,9 +301,7 @@ void GasSolver::predict_momentum(double dt, Vec2 g, Field2D& us, Field2D& vs) co
             pick(fn, u(i, std::max(j - 1, -1)), u(i, j), u(i, j + 1), u(i, std::min(j + 2, ny)));
         const double us_ = pick(fs, u(i, std::max(j - 2, -1)), u(i, j - 1), u(i, j), u(i, j + 1));
         const double conv = (fe * ue - fw * uw) * inv_dx + (fn * un - fs * us_) * inv_dy;
-        const double visc =
-            (eps_old_(i, j) * sxx(i, j) - eps_old_(i - 1, j) * sxx(i - 1, j)) * inv_dx +
-            (corner(eps_old_, i, j + 1) * sxy(i, j + 1) - corner(eps_old_, i, j) * sxy(i, j)) * inv_dy;
+        const double visc = (eps_sxx(i, j) - eps_sxx(i - 1, j)) * inv_dx + (eps_sxy(i, j + 1) - eps_sxy(i, j)) * inv_dy;
         const double eps_f = 0.5 * (eps_next_(i - 1, j) + eps_next_(i, j));
         const double grad_p = (p(i, j) - p(i - 1, j)) * inv_dx;
         // Eq. 10: d(eps rho u)/dt = -div(eps rho u u) - eps grad p - S_p + div(eps sigma) + eps rho
@@ -304,10 +332,7 @@ void GasSolver::predict_momentum(double dt, Vec2 g, Field2D& us, Field2D& vs) co
             pick(fe, v(std::max(i - 1, -1), j), v(i, j), v(i + 1, j), v(std::min(i + 2, nx), j));
         const double vw = pick(fw, v(std::max(i - 2, -1), j), v(i - 1, j), v(i, j), v(i + 1, j));
         const double conv = (fe * ve - fw * vw) * inv_dx + (fn * vn - fs * vs_) * inv_dy;
-        const double visc =
-            (corner(eps_old_, i + 1, j) * sxy(i + 1, j) - corner(eps_old_, i, j) * sxy(i, j)) /
-                dx_ +
-            (eps_old_(i, j) * syy(i, j) - eps_old_(i, j - 1) * syy(i, j - 1)) * inv_dy;
+        const double visc = (eps_sxy(i + 1, j) - eps_sxy(i, j)) / dx_ + (eps_syy(i, j) - eps_syy(i, j - 1)) * inv_dy;
         const double eps_f = 0.5 * (eps_next_(i, j - 1) + eps_next_(i, j));
         const double grad_p = (p(i, j) - p(i, j - 1)) * inv_dy;
         const double m =
@@ -465,7 +490,6 @@ GasStepReport GasSolver::step(double dt, Vec2 g) {
   apply_scalar_boundaries(p_, true);
   apply_scalar_boundaries(rho_, false);
   apply_scalar_boundaries(eps_, false);
-  rep.continuity_residual = continuity_residual(dt);
   apply_velocity_boundaries(u_, v_);
   return rep;
 }

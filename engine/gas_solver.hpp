@@ -72,7 +72,6 @@ struct GasSolverSettings {
 struct GasStepReport {
   int iterations = 0;            // triangular solve pairs of the pressure correction
   double solver_residual = 0.0;  // its relative residual
-  double continuity_residual = 0.0;  // max |discrete continuity| / (rho / dt), after the step
 };
 
 class GasSolver {
@@ -109,6 +108,10 @@ class GasSolver {
 
   // Sum of eps rho over the cells, per unit slab depth (kg/m).
   double mass_per_depth() const;
+  // max |discrete continuity (Eq. 9)| / (rho / dt) of the last step of length dt, as its
+  // pressure correction posed it. A diagnostic, computed when asked (reports, tests),
+  // not every step; valid until the next step.
+  double continuity_residual(double dt) const;
   // A new superficial velocity through every inflow side, from the next step on.
   void set_inflow_velocity(double velocity_m_s) {
     for (GasSide& side : grid_.sides)
@@ -132,9 +135,9 @@ class GasSolver {
  private:
   void apply_velocity_boundaries(Field2D& u, Field2D& v) const;
   void apply_scalar_boundaries(Field2D& f, bool pressure) const;
-  void predict_momentum(double dt, Vec2 g, Field2D& u_star, Field2D& v_star) const;
+  void cache_transport_fields();
+  void predict_momentum(double dt, Vec2 g, Field2D& u_star, Field2D& v_star);
   GasStepReport correct_pressure(double dt, Field2D& u_star, Field2D& v_star);
-  double continuity_residual(double dt) const;
   // Runs f(row_begin, row_end) over [0, rows), shared among the pool's threads.
   template <class F>
   void for_rows(int rows, F&& f) const {
@@ -158,6 +161,9 @@ class GasSolver {
   Field2D p_, rho_, eps_, eps_next_, rho_old_, eps_old_;
   Field2D u_, v_, src_u_, src_v_;
   Field2D u_star_, v_star_, pcor_;  // scratch of step(): predicted velocities, p'
+  // Scratch of predict_momentum(), from the old level: eps rho of the cells and corners,
+  // and eps times the viscous stresses (sxx, syy in the cells, sxy at the corners).
+  Field2D er_cell_, er_corner_, eps_sxx_, eps_syy_, eps_sxy_;
   Eigen::VectorXd rhs_, pc_;    // scratch of correct_pressure()
   mutable std::vector<double> row_worst_;  // scratch of continuity_residual()
   WorkerPool* pool_ = nullptr;

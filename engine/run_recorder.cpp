@@ -361,7 +361,7 @@ void RunRecorder::finish(const Simulation& sim, double wall_time_s) {
     j["gas"] = {{"cells", {gas->grid().nx, gas->grid().ny}},
                 {"mass_per_depth_kg_m", gas->mass_per_depth()},
                 {"last_solver_residual", sim.last_gas_report().solver_residual},
-                {"last_continuity_residual", sim.last_gas_report().continuity_residual},
+                {"last_continuity_residual", gas->continuity_residual(sim.scene().dt_s)},
                 // This process's work in the pressure correction (a resumed run counts from
                 // the resume).
                 {"pressure_solves", gas->pressure_correction().solves()},

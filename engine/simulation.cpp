@@ -26,6 +26,15 @@ double automatic_cell_size(double diameter_m, double area_fraction) {
 
 namespace {
 
+// The last gas step's report as checkpoints hold it (format version unchanged since the
+// continuity residual became a diagnostic computed when asked: it is computed on saving).
+struct SavedGasReport {
+  int iterations;
+  double solver_residual;
+  double continuity_residual;
+};
+static_assert(sizeof(SavedGasReport) == 24);
+
 double largest_diameter(const ParticleArrays& p, double fallback) {
   double r = 0.0;
   for (double v : p.radius) r = std::max(r, v);
@@ -160,7 +169,8 @@ Simulation::Simulation(Resumed&& parts) : Simulation(parts.scene, std::move(part
   if (has_gas != static_cast<bool>(gas_)) r.fail("the gas", "the scene and the checkpoint disagree on a gas phase");
   if (gas_) {
     gas_->restore(r);
-    gas_report_ = r.get<GasStepReport>("the last gas report");
+    const auto saved = r.get<SavedGasReport>("the last gas report");
+    gas_report_ = {saved.iterations, saved.solver_residual};
   }
 }
 
@@ -182,7 +192,8 @@ void Simulation::save(ByteWriter& w) const {
   w.put<std::uint8_t>(gas_ ? 1 : 0);
   if (gas_) {
     gas_->save(w);
-    w.put(gas_report_);
+    w.put(SavedGasReport{gas_report_.iterations, gas_report_.solver_residual,
+                         gas_->continuity_residual(scene_.dt_s)});
   }
 }
 

@@ -79,12 +79,13 @@ if(RISER_BUILD_GUI)
                                                RISER_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
   vtk_module_autoinit(TARGETS gui_tests MODULES ${RISER_VTK_LIBRARIES})
   add_test(NAME gui_tests COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:gui_tests>)
-  set_tests_properties(gui_tests PROPERTIES LABELS gui TIMEOUT 300)
+  # Two xvfb-run -a started at once can pick the same display and one fails to start.
+  set_tests_properties(gui_tests PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK xvfb)
   # The automation flags, as docs/user-guide.md uses them.
   add_test(NAME riserlab_automation
            COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:riserlab> --preset riser-section
                    --run-for 0.05 --screenshot ${CMAKE_BINARY_DIR}/riserlab_automation.png --quit)
-  set_tests_properties(riserlab_automation PROPERTIES LABELS gui TIMEOUT 120)
+  set_tests_properties(riserlab_automation PROPERTIES LABELS gui TIMEOUT 120 RESOURCE_LOCK xvfb)
 endif()
 
 # The stress suite (docs/stability.md): label stress, in the default run with few steps;

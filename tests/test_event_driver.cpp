@@ -203,13 +203,21 @@ TEST(EventDriver, PredictingOnlyWithinTheStepChangesNothing) {
   // speeds misses collisions here.
   s.engine.cell_size_m = 4.0 * s.particles.diameter_m;
   s.dt_s = 1e-4;
+  // A pruned rebuild tests each pair once and offers the time to both particles, across
+  // the threads' ranges too: two threads must give what one does.
+  s.engine.threads = 1;
   Simulation pruned(s);
+  s.engine.threads = 2;
+  Simulation pruned_threads(s);
+  s.engine.threads = 1;
   s.engine.prune_rebuilds = false;
   Simulation full(s);
   for (int k = 0; k < 300; ++k) {
     pruned.step();
+    pruned_threads.step();
     full.step();
   }
+  EXPECT_EQ(particles_csv(pruned_threads.particles()), particles_csv(full.particles()));
   EXPECT_GT(full.event_counters().collisions_pp, 300u);
   EXPECT_GT(full.event_counters().collisions_pw, 10u);
   EXPECT_EQ(pruned.event_counters().collisions_pp, full.event_counters().collisions_pp);

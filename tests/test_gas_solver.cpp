@@ -115,7 +115,7 @@ TEST(GasSolver, ClosedBoxKeepsItsGasMassWhileTheVoidFractionMoves) {
       }
     const GasStepReport rep = gas.step(dt, {0.0, -9.81});
     ASSERT_LE(rep.solver_residual, settings.tolerance);
-    ASSERT_LE(rep.continuity_residual, 1e-6) << step;
+    ASSERT_LE(gas.continuity_residual(dt), 1e-6) << step;
     // The mass in the box changes only by the solver's residual.
     ASSERT_NEAR(gas.mass_per_depth() / m0, 1.0, 1e-9) << step;
   }

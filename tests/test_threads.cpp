@@ -74,9 +74,11 @@ TEST(Threads, ARiserGivesTheSameStateOnOneAndTwoThreads) {
     for (int k = 0; k < 60; ++k) sim.step();
     return std::make_pair(particles_csv(sim.particles()), gas_fields_csv(*sim.gas()));
   };
-  const auto one = run(1), two = run(2);
+  const auto one = run(1), two = run(2), three = run(3);
   EXPECT_EQ(one.first, two.first);
   EXPECT_EQ(one.second, two.second);
+  EXPECT_EQ(one.first, three.first);
+  EXPECT_EQ(one.second, three.second);
 }
 
 }  // namespace
