@@ -230,9 +230,7 @@ void EventDriver::predict_pairs_once(double horizon) {
       q.partner = partner;
     }
   };
-  for_each_particle([&](std::size_t begin, std::size_t end) {
-    std::size_t part = 0;
-    while (part + 1 < parts && n * (part + 1) / parts <= begin) ++part;
+  auto pairs = [&](std::size_t part, std::size_t begin, std::size_t end) {
     std::vector<PairOffer>& foreign = foreign_offers_[part];
     const Flight* f = f_.data();
     const double now = now_;
@@ -257,7 +255,11 @@ void EventDriver::predict_pairs_once(double horizon) {
         for (int j = head_[cells[c].cell]; j >= 0; j = f[j].next)
           test(j, qi.x + cells[c].shift_x, qi.y + cells[c].shift_y);
     }
-  });
+  };
+  if (pool_)
+    pool_->for_each_part(n, pairs);
+  else
+    pairs(0, 0, n);
   for (const auto& offers : foreign_offers_)
     for (const PairOffer& o : offers) offer(o.slot, o.time, o.partner);
   for_each_particle([this](std::size_t begin, std::size_t end) {

@@ -55,6 +55,20 @@ void WorkerPool::for_each_chunk(std::size_t n, const Chunk& body, std::size_t mi
   if (failure) std::rethrow_exception(failure);
 }
 
+void WorkerPool::for_each_part(std::size_t n, const Part& body, std::size_t min_parallel) {
+  // Chunk k starts at n k / parts (work() below), so its begin names it; a loop run on the
+  // caller alone (the whole range) is part 0.
+  const std::size_t parts = parts_;
+  for_each_chunk(
+      n,
+      [&](std::size_t begin, std::size_t end) {
+        std::size_t part = 0;
+        while (end - begin < n && part + 1 < parts && n * (part + 1) / parts <= begin) ++part;
+        body(part, begin, end);
+      },
+      min_parallel);
+}
+
 void WorkerPool::side_by_side(const std::function<void()>& mine, const std::function<void()>& theirs) {
   if (parts_ == 1) {
     mine();

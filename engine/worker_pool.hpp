@@ -36,6 +36,11 @@ class WorkerPool {
   // min_parallel run on the caller: handing them over costs more than they do.
   void for_each_chunk(std::size_t n, const Chunk& body, std::size_t min_parallel = 1024);
 
+  // for_each_chunk that also tells each chunk its number, part in [0, threads()), for
+  // results kept per chunk (a maximum, a list) and combined afterwards in part order.
+  using Part = std::function<void(std::size_t part, std::size_t begin, std::size_t end)>;
+  void for_each_part(std::size_t n, const Part& body, std::size_t min_parallel = 1024);
+
   // Runs two independent tasks at once, `mine` on the caller and `theirs` on the first
   // worker, and returns when both are done; with one thread, one after the other. The
   // tasks must not touch the same data (and must not use the pool themselves).

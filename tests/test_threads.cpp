@@ -18,6 +18,28 @@ namespace {
 
 namespace fs = std::filesystem;
 
+TEST(WorkerPool, EachChunkKnowsItsPartAndThePartsRunInIndexOrder) {
+  // Results kept per part are combined in part order, so part k must hold the k-th chunk.
+  for (int threads : {1, 2, 3}) {
+    WorkerPool pool(threads);
+    for (std::size_t n : {1u, 2u, 5u, 1000u, 4097u}) {
+      std::vector<int> part_of(n, -1);
+      std::vector<int> chunks(static_cast<std::size_t>(threads), 0);
+      pool.for_each_part(n, [&](std::size_t part, std::size_t b, std::size_t e) {
+        ASSERT_LT(part, chunks.size());
+        ++chunks[part];
+        for (std::size_t i = b; i < e; ++i) part_of[i] = static_cast<int>(part);
+      }, 1);
+      for (int c : chunks) ASSERT_LE(c, 1) << threads << " threads, n = " << n;
+      for (std::size_t i = 1; i < n; ++i) ASSERT_LE(part_of[i - 1], part_of[i]) << threads << " threads, n = " << n;
+      ASSERT_EQ(part_of.front(), 0) << threads << " threads, n = " << n;
+      if (n >= static_cast<std::size_t>(threads)) {
+        ASSERT_EQ(part_of.back(), threads - 1) << threads << " threads, n = " << n;
+      }
+    }
+  }
+}
+
 TEST(WorkerPool, EveryIndexRunsExactlyOnce) {
   for (int threads : {1, 2, 3}) {
     WorkerPool pool(threads, std::chrono::microseconds(0));  // sleep at once: the wake-up path
