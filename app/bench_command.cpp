@@ -173,8 +173,10 @@ Point poiseuille(int nx, double tolerance) {
     const double x = (i + 0.5) * gas.dx();
     worst = std::max(worst, std::abs(gas.v()(i, 0) - rho * g * x * (w - x) / (2.0 * mu)) / vmax);
   }
-  return {"Poiseuille", tolerance == 1e-8 ? "cells across" : "solver tolerance", tolerance == 1e-8 ? double(nx) : tolerance,
-          worst, wall, tolerance == 1e-8 && nx == 16};
+  // The cells sweep runs at the default tolerance; the tolerance sweep at 16 cells.
+  const bool cells_sweep = tolerance == GasSolverSettings{}.tolerance;
+  return {"Poiseuille", cells_sweep ? "cells across" : "solver tolerance", cells_sweep ? double(nx) : tolerance,
+          worst, wall, cells_sweep && nx == 16};
 }
 
 // --- A suspension held up by the gas: the pressure drop equals the weight of the solids.
@@ -221,7 +223,7 @@ Point suspension(const std::string& knob, double value) {
   const double dp1 = drop(with, w1), dp0 = drop(without, w0);
   const double wall = seconds_since(start);
   return {"suspension pressure drop", knob, value, std::abs((dp1 - dp0) / (w1 - w0) - 1.0), wall,
-          knob == "dt (s)" ? value == 1e-4 : value == 1e-8};
+          knob == "dt (s)" ? value == 1e-4 : value == GasSolverSettings{}.tolerance};
 }
 
 // --- The riser's lateral profile at 0.2 m (the teaching section, averaged over its second
@@ -271,10 +273,10 @@ std::vector<Point> accuracy_points(bool quick) {
   for (double c : {1.0, 1.5, 2.0, 3.0, 4.0}) note(haff("neighbour cell (d)", c, quick));
   for (double tc : {1e-8, 1e-7, 1e-6, 1e-5, 1e-4}) note(haff("collapse tc (s)", tc, quick));
   for (double dt : {1e-3, 1e-4, 1e-5, 1e-6}) note(bouncing_ball(dt));
-  for (int nx : {4, 8, 16, 32}) note(poiseuille(nx, 1e-8));
-  for (double tol : {1e-2, 1e-4, 1e-6, 1e-10}) note(poiseuille(16, tol));
+  for (int nx : {4, 8, 16, 32}) note(poiseuille(nx, GasSolverSettings{}.tolerance));
+  for (double tol : {1e-2, 1e-6, 1e-8, 1e-10}) note(poiseuille(16, tol));
   for (double dt : {4e-4, 2e-4, 1e-4, 5e-5}) note(suspension("dt (s)", dt));
-  for (double tol : {1e-3, 1e-5, 1e-10}) note(suspension("solver tolerance", tol));
+  for (double tol : {1e-3, 1e-4, 1e-6, 1e-10}) note(suspension("solver tolerance", tol));
   const double t_end = quick ? 1.0 : 3.0;
   double wall = 0.0;
   const auto ref = riser_profile({"time.dt=6.25e-5", "gas.tolerance=1e-12"}, t_end, wall);
@@ -285,7 +287,8 @@ std::vector<Point> accuracy_points(bool quick) {
   }
   for (double tol : {1e-4, 1e-6, 1e-10}) {
     const auto p = riser_profile({fmt::format("gas.tolerance={}", tol)}, t_end, wall);
-    note({"riser profile at 0.2 m", "solver tolerance", tol, profile_error(p, ref), wall, false});
+    note({"riser profile at 0.2 m", "solver tolerance", tol, profile_error(p, ref), wall,
+          tol == GasSolverSettings{}.tolerance});
   }
   return pts;
 }

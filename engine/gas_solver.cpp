@@ -406,36 +406,41 @@ GasStepReport GasSolver::correct_pressure(double dt, Field2D& us, Field2D& vs) {
   rep.iterations = solved.preconditioner_solves;
   rep.solver_residual = solved.relative_residual;
   Field2D& pcor = pcor_;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) pcor(i, j) = pc[id(i, j)];
-  // Ghosts of p': periodic wrap, minus the cell on an outflow face, else zero gradient.
-  for (int j = 0; j < ny; ++j) {
+  // p' into the field with its ghosts: periodic wrap, minus the cell on an outflow face,
+  // else zero gradient. Rows on their own, shared among the threads; the ghost rows below
+  // and above need the first and last rows, so they follow.
+  auto side_ghosts = [&](int j) {
     pcor(-1, j) = periodic_x() ? pcor(nx - 1, j) : (out[kLeft] ? -pcor(0, j) : pcor(0, j));
     pcor(nx, j) = periodic_x() ? pcor(0, j) : (out[kRight] ? -pcor(nx - 1, j) : pcor(nx - 1, j));
-  }
+  };
+  for_rows(ny, [&](int row_begin, int row_end) {
+    for (int j = row_begin; j < row_end; ++j) {
+      for (int i = 0; i < nx; ++i) pcor(i, j) = pc[id(i, j)];
+      side_ghosts(j);
+    }
+  });
   for (int i = 0; i < nx; ++i) {
     pcor(i, -1) = periodic_y() ? pcor(i, ny - 1) : (out[kBottom] ? -pcor(i, 0) : pcor(i, 0));
     pcor(i, ny) = periodic_y() ? pcor(i, 0) : (out[kTop] ? -pcor(i, ny - 1) : pcor(i, ny - 1));
   }
-  // Velocity correction on every face whose velocity is not prescribed; each face on its
-  // own, so rows are shared among the threads.
+  // Velocity correction on every face whose velocity is not prescribed (u = u* - dt/rho_f
+  // grad p'); each face on its own, so rows are shared among the threads. The faces on
+  // the sides are decided once, not per face, and the spacing is a reciprocal.
+  const bool correct_left = periodic_x() || out[kLeft], correct_right = periodic_x() || out[kRight];
+  const bool correct_bottom = periodic_y() || out[kBottom], correct_top = periodic_y() || out[kTop];
   for_rows(ny, [&](int row_begin, int row_end) {
     for (int j = row_begin; j < row_end; ++j) {
-      for (int i = 0; i <= nx; ++i) {
-        const bool boundary = !periodic_x() && (i == 0 || i == nx);
-        if (boundary && !(i == 0 ? out[kLeft] : out[kRight])) continue;
-        us(i, j) -= dt / rho_face_x(i, j) * (pcor(i, j) - pcor(i - 1, j)) / dx_;
-      }
+      auto correct_u = [&](int i) { us(i, j) -= dt / rho_face_x(i, j) * (pcor(i, j) - pcor(i - 1, j)) * inv_dx; };
+      if (correct_left) correct_u(0);
+      for (int i = 1; i < nx; ++i) correct_u(i);
+      if (correct_right) correct_u(nx);
       for (int i = 0; i < nx; ++i) p_(i, j) += pcor(i, j);
     }
   });
   for_rows(ny + 1, [&](int row_begin, int row_end) {
     for (int j = row_begin; j < row_end; ++j) {
-      for (int i = 0; i < nx; ++i) {
-        const bool boundary = !periodic_y() && (j == 0 || j == ny);
-        if (boundary && !(j == 0 ? out[kBottom] : out[kTop])) continue;
-        vs(i, j) -= dt / rho_face_y(i, j) * (pcor(i, j) - pcor(i, j - 1)) / dy_;
-      }
+      if ((j == 0 && !correct_bottom) || (j == ny && !correct_top)) continue;
+      for (int i = 0; i < nx; ++i) vs(i, j) -= dt / rho_face_y(i, j) * (pcor(i, j) - pcor(i, j - 1)) * inv_dy;
     }
   });
   return rep;

@@ -65,7 +65,7 @@ double upwind_face_value(double flux, double m2, double m1, double p1, double p2
 double upwind_face_value_selected(double flux, double m2, double m1, double p1, double p2, ConvectionScheme scheme);
 
 struct GasSolverSettings {
-  double tolerance = 1e-8;  // relative residual the pressure-correction solve must reach
+  double tolerance = 1e-4;  // relative residual the pressure-correction solve must reach (docs/performance.md)
   ConvectionScheme convection = ConvectionScheme::van_leer;
 };
 

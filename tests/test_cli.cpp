@@ -153,7 +153,10 @@ TEST(Cli, RiserSectionWithGasRunsAndWritesGasOutputs) {
   const auto j = nlohmann::json::parse(in);
   for (const char* stage : {"void_fraction", "gas_solve", "gas_forces", "gas_sources", "external_forces", "free_flight", "outflow"})
     EXPECT_TRUE(j["stage_profile"].contains(stage)) << stage;
-  EXPECT_LT(j["gas"]["last_solver_residual"].get<double>(), 1e-8);
+  // The pressure correction reached its default tolerance (1e-4), and the mass it leaves
+  // unbalanced in a step is a small fraction of that, relative to rho / dt.
+  EXPECT_LT(j["gas"]["last_solver_residual"].get<double>(), 1e-4);
+  EXPECT_LT(j["gas"]["last_continuity_residual"].get<double>(), 1e-5);
 }
 
 TEST(Cli, LateralProfilesWithErrorBars) {
