@@ -141,12 +141,15 @@ void EventDriver::rebuild(double horizon, bool prune) {
   f_.resize(n);
   pred_.resize(n);
   if (prune) speed_.resize(n);
+  cell_of_.resize(n);
   for_each_particle([this, prune](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       if (prune) speed_[i] = std::sqrt(p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i]);
       const int ix = grid_.column_of(p_.x[i]), iy = grid_.row_of(p_.y[i]);
-      f_[i] = Flight{p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], now_, p_.radius[i], -1, grid_.index(ix, iy),
+      const int cell = grid_.index(ix, iy);
+      f_[i] = Flight{p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], now_, p_.radius[i], -1, cell,
                      static_cast<std::int16_t>(ix), static_cast<std::int16_t>(iy), 0};
+      cell_of_[i] = cell;
       Prediction& q = pred_[i];
       q.omega = p_.omega[i];
       q.mass = p_.mass[i];
@@ -154,24 +157,7 @@ void EventDriver::rebuild(double horizon, bool prune) {
       q.last_collision_s = p_.last_collision_s[i];
     }
   });
-  head_.assign(grid_.cell_count(), -1);
-  // Linked in reverse so that each cell's list runs in slot order. When pruning, the same
-  // pass takes each occupied cell's fastest speed (only occupied cells are ever asked, so
-  // a cell's first particle here sets it) and the largest radius: this loop is serial,
-  // the square roots were taken in the shared one above.
-  if (prune) {
-    cell_speed_.resize(grid_.cell_count());
-    largest_radius_ = 0.0;
-  }
-  for (int i = n - 1; i >= 0; --i) {
-    const int cell = f_[i].cell;
-    if (prune) {
-      cell_speed_[cell] = head_[cell] < 0 ? speed_[i] : std::max(cell_speed_[cell], speed_[i]);
-      largest_radius_ = std::max(largest_radius_, f_[i].r);
-    }
-    f_[i].next = head_[cell];
-    head_[cell] = i;
-  }
+  link_cells(prune);
   if (prune && pairs_once_) {
     predict_pairs_once(horizon);
     needs_rebuild_ = false;
@@ -297,6 +283,49 @@ int EventDriver::reachable_forward_cells(const Flight& q, double speed, double h
              std::max(gap_x[c], gap_y[r]) <= contact + (speed + cell_speed_[cell]) * time + slack;
   }
   return count;
+}
+
+void EventDriver::link_cells(bool prune) {
+  // Each cell's list in slot order: linked in reverse. When pruning, the same pass takes
+  // each occupied cell's fastest speed (only occupied cells are ever asked, so a cell's
+  // first particle here sets it) and the largest radius. The threads share it by ranges of
+  // cells, each scanning every slot's cell and linking those in its range: the same lists
+  // as one thread's, and with the ranges split where the slots split (they are sorted by
+  // cell every kSortEvery rebuilds) each links mostly the records it wrote (a serial pass
+  // pulled the other thread's half across the cores).
+  const int n = static_cast<int>(f_.size());
+  const int cells = grid_.cell_count();
+  head_.resize(cells);
+  if (prune) cell_speed_.resize(cells);
+  const std::size_t parts = pool_ && f_.size() >= 1024 ? static_cast<std::size_t>(pool_->threads()) : 1;
+  cell_split_.assign(parts + 1, cells);
+  part_radius_.assign(parts, 0.0);
+  cell_split_[0] = 0;
+  for (std::size_t k = 1; k < parts; ++k)
+    cell_split_[k] = std::max(cell_split_[k - 1], cell_of_[f_.size() * k / parts]);
+  auto link = [this, n, prune](std::size_t part) {
+    const int first = cell_split_[part], last = cell_split_[part + 1];
+    std::fill(head_.begin() + first, head_.begin() + last, -1);
+    double radius = 0.0;
+    for (int i = n - 1; i >= 0; --i) {
+      const int cell = cell_of_[i];
+      if (cell < first || cell >= last) continue;
+      if (prune) {
+        cell_speed_[cell] = head_[cell] < 0 ? speed_[i] : std::max(cell_speed_[cell], speed_[i]);
+        radius = std::max(radius, f_[i].r);
+      }
+      f_[i].next = head_[cell];
+      head_[cell] = i;
+    }
+    part_radius_[part] = radius;
+  };
+  if (parts > 1) {
+    pool_->for_each_chunk(
+        parts, [&](std::size_t begin, std::size_t end) { for (std::size_t k = begin; k < end; ++k) link(k); }, 0);
+  } else {
+    link(0);
+  }
+  if (prune) largest_radius_ = *std::max_element(part_radius_.begin(), part_radius_.end());
 }
 
 void EventDriver::consider(int i, int partner, double time) {

@@ -199,6 +199,12 @@ class EventDriver {
   // A pruned rebuild's pair predictions, each pair tested once (needs three or more cells
   // along a periodic axis, so that the cells before and after one are distinct).
   void predict_pairs_once(double horizon);
+  // A rebuild's cell lists (and, when pruning, the cells' fastest speeds and the largest
+  // radius) from cell_of_.
+  void link_cells(bool prune);
+  std::vector<int> cell_of_;          // each slot's cell at the rebuild
+  std::vector<int> cell_split_;       // the cell ranges of the threads' links
+  std::vector<double> part_radius_;   // the largest radius of each range
   struct PairOffer {
     int slot, partner;
     double time;
