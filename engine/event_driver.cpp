@@ -142,7 +142,9 @@ void EventDriver::rebuild(double horizon, bool prune) {
   pred_.resize(n);
   if (prune) speed_.resize(n);
   cell_of_.resize(n);
-  for_each_particle([this, prune](std::size_t begin, std::size_t end) {
+  // Pairs tested once start from each particle's walls and crossing, taken here.
+  const bool pairs_once = prune && pairs_once_;
+  for_each_particle([this, prune, pairs_once](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       if (prune) speed_[i] = std::sqrt(p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i]);
       const int ix = grid_.column_of(p_.x[i]), iy = grid_.row_of(p_.y[i]);
@@ -155,6 +157,13 @@ void EventDriver::rebuild(double horizon, bool prune) {
       q.mass = p_.mass[i];
       q.inertia = p_.inertia[i];
       q.last_collision_s = p_.last_collision_s[i];
+      if (pairs_once) {
+        q.event_time = kNever;
+        q.partner = kNoPartner;
+        q.partner_count = 0;
+        predict_wall(static_cast<int>(i), f_[i].x, f_[i].y);
+        predict_crossing(static_cast<int>(i));
+      }
     }
   });
   link_cells(prune);
@@ -196,19 +205,15 @@ void EventDriver::rebuild(double horizon, bool prune) {
 void EventDriver::predict_pairs_once(double horizon) {
   // A pruned rebuild tests each pair once, from the particle whose cell comes first (its
   // own cell's later slots and the four cells after it in the grid), and offers the time
-  // to both. The earlier of two offers wins, the lower partner slot on a tie, so that the
-  // order of the offers, and with it the split among the threads, does not matter. Offers
-  // to a slot of another thread's range wait in this thread's list until the loop ends.
+  // to both. The earlier of two offers wins, the lower partner slot on a tie (a wall's
+  // code is below every slot), so that the order of the offers, and with it the split
+  // among the threads, does not matter. Offers to a slot of another thread's range wait
+  // in this thread's list until the loop ends. The predictions start from the walls and
+  // crossings the flight records' pass took.
   const std::size_t n = f_.size();
   const std::size_t parts = pool_ ? static_cast<std::size_t>(pool_->threads()) : 1;
   foreign_offers_.resize(parts);
   for (auto& offers : foreign_offers_) offers.clear();
-  for_each_particle([this](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      pred_[i].event_time = kNever;
-      pred_[i].partner = kNoPartner;
-    }
-  });
   auto offer = [this](int j, double time, int partner) {
     Prediction& q = pred_[j];
     if (time < q.event_time || (time == q.event_time && partner < q.partner)) {
@@ -248,17 +253,6 @@ void EventDriver::predict_pairs_once(double horizon) {
     pairs(0, 0, n);
   for (const auto& offers : foreign_offers_)
     for (const PairOffer& o : offers) offer(o.slot, o.time, o.partner);
-  for_each_particle([this](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) {
-      const int i = static_cast<int>(k);
-      Prediction& pr = pred_[i];
-      pr.cross_time = kNever;
-      pr.partner_count = 0;
-      pr.cross_dir = 0;
-      predict_wall(i, f_[i].x, f_[i].y);
-      predict_crossing(i);
-    }
-  });
 }
 
 int EventDriver::reachable_forward_cells(const Flight& q, double speed, double horizon, CellRef* out) const {
