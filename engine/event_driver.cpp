@@ -259,12 +259,7 @@ int EventDriver::reachable_forward_cells(const Flight& q, double speed, double h
   // The four neighbour cells after q's in the grid's order (right; and the row above),
   // occupied and within reach as in reachable_block.
   static constexpr int kForward[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-  const double w = grid_.cell_width(), h = grid_.cell_height();
-  const double gap_x[3] = {q.x - q.ix * w, 0.0, (q.ix + 1) * w - q.x};
-  const double gap_y[3] = {q.y - q.iy * h, 0.0, (q.iy + 1) * h - q.y};
-  const double time = std::max(horizon - now_, 0.0);
-  const double contact = q.r + largest_radius_;
-  const double slack = 1e-9 * (w + h);
+  const Reach reach = reach_of(q, speed, horizon);
   const Axis* cols = &column_nb_[3 * q.ix];
   const Axis* rows = &row_nb_[3 * q.iy];
   int count = 0;
@@ -273,8 +268,7 @@ int EventDriver::reachable_forward_cells(const Flight& q, double speed, double h
     const bool on_grid = (rows[r].index >= 0) & (cols[c].index >= 0);
     const int cell = on_grid ? rows[r].index + cols[c].index : 0;
     out[count] = {cell, cols[c].shift, rows[r].shift};
-    count += on_grid && head_[cell] >= 0 &&
-             std::max(gap_x[c], gap_y[r]) <= contact + (speed + cell_speed_[cell]) * time + slack;
+    count += on_grid && head_[cell] >= 0 && reach(cell, c, r);
   }
   return count;
 }
@@ -388,7 +382,7 @@ void EventDriver::scan_block(int i, double xi, double yi, double& best, int& par
   scan_cells(i, cells, count, xi, yi, best, partner);
 }
 
-int EventDriver::reachable_block(const Flight& q, double speed, double horizon, CellRef* out) const {
+EventDriver::Reach EventDriver::reach_of(const Flight& q, double speed, double horizon) const {
   // A particle j of a neighbour cell lies beyond the edge that cell shares with q's
   // (across both edges for a corner cell), so their distance is at least q's gap to that
   // edge (the larger gap, for a corner). Going straight they close it at no more than
@@ -396,14 +390,17 @@ int EventDriver::reachable_block(const Flight& q, double speed, double horizon, 
   // A cell whose gap exceeds that reach by the horizon cannot hold q's next event before
   // it. The tolerance covers the round-off of the cell assignment.
   const double w = grid_.cell_width(), h = grid_.cell_height();
-  const double gap_x[3] = {q.x - q.ix * w, 0.0, (q.ix + 1) * w - q.x};
-  const double gap_y[3] = {q.y - q.iy * h, 0.0, (q.iy + 1) * h - q.y};
-  const double time = std::max(horizon - now_, 0.0);
-  const double contact = q.r + largest_radius_;
-  const double slack = 1e-9 * (w + h);
-  return block_cells(q.ix, q.iy, out, [&](int cell, int c, int r) {
-    return std::max(gap_x[c], gap_y[r]) <= contact + (speed + cell_speed_[cell]) * time + slack;
-  });
+  return {{q.x - q.ix * w, 0.0, (q.ix + 1) * w - q.x},
+          {q.y - q.iy * h, 0.0, (q.iy + 1) * h - q.y},
+          q.r + largest_radius_,
+          1e-9 * (w + h),
+          std::max(horizon - now_, 0.0),
+          speed,
+          cell_speed_.data()};
+}
+
+int EventDriver::reachable_block(const Flight& q, double speed, double horizon, CellRef* out) const {
+  return block_cells(q.ix, q.iy, out, reach_of(q, speed, horizon));
 }
 
 void EventDriver::predict(int i) {

@@ -8,6 +8,7 @@
 // two. Predictions are invalidated lazily: an event remembers its partner's collision
 // counter and is recomputed when popped if the partner has collided since (DynamO). The
 // future-event list is a calendar queue, so the cost per event does not grow with N.
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -194,6 +195,17 @@ class EventDriver {
   // The occupied cells of the 3 x 3 block around q's cell that q can reach before the
   // horizon, going straight at its speed (the neighbour's fastest particle coming straight at it).
   int reachable_block(const Flight& q, double speed, double horizon, CellRef* out) const;
+  // Whether q, at the given speed, can meet a particle of the neighbour cell at column
+  // offset c - 1 and row offset r - 1 before the horizon (reach_of explains the bound).
+  struct Reach {
+    double gap_x[3], gap_y[3];
+    double contact, slack, time, speed;
+    const double* cell_speed;
+    bool operator()(int cell, int c, int r) const {
+      return std::max(gap_x[c], gap_y[r]) <= contact + (speed + cell_speed[cell]) * time + slack;
+    }
+  };
+  Reach reach_of(const Flight& q, double speed, double horizon) const;
   // The same for the four cells after q's (half the block: each pair is tested once).
   int reachable_forward_cells(const Flight& q, double speed, double horizon, CellRef* out) const;
   // A pruned rebuild's pair predictions, each pair tested once (needs three or more cells
