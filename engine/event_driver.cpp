@@ -285,7 +285,9 @@ void EventDriver::link_cells(bool prune) {
   const int cells = grid_.cell_count();
   head_.resize(cells);
   if (prune) cell_speed_.resize(cells);
-  const std::size_t parts = pool_ && f_.size() >= 1024 ? static_cast<std::size_t>(pool_->threads()) : 1;
+  // Shared on the terms of for_each_particle's loops.
+  const std::size_t parts =
+      pool_ && f_.size() >= WorkerPool::kMinParallel ? static_cast<std::size_t>(pool_->threads()) : 1;
   cell_split_.assign(parts + 1, cells);
   part_radius_.assign(parts, 0.0);
   cell_split_[0] = 0;

@@ -34,12 +34,13 @@ class WorkerPool {
 
   // Runs body over [0, n) and returns when every chunk is done. Loops shorter than
   // min_parallel run on the caller: handing them over costs more than they do.
-  void for_each_chunk(std::size_t n, const Chunk& body, std::size_t min_parallel = 1024);
+  static constexpr std::size_t kMinParallel = 1024;
+  void for_each_chunk(std::size_t n, const Chunk& body, std::size_t min_parallel = kMinParallel);
 
   // for_each_chunk that also tells each chunk its number, part in [0, threads()), for
   // results kept per chunk (a maximum, a list) and combined afterwards in part order.
   using Part = std::function<void(std::size_t part, std::size_t begin, std::size_t end)>;
-  void for_each_part(std::size_t n, const Part& body, std::size_t min_parallel = 1024);
+  void for_each_part(std::size_t n, const Part& body, std::size_t min_parallel = kMinParallel);
 
   // Runs two independent tasks at once, `mine` on the caller and `theirs` on the first
   // worker, and returns when both are done; with one thread, one after the other. The
