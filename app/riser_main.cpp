@@ -47,6 +47,7 @@ struct RunOptions {
   double until_s = -1.0;
   std::string out;
   std::string resume;
+  std::optional<int> threads;
   bool quiet = false;
 };
 
@@ -66,8 +67,9 @@ void write_checkpoint(const std::filesystem::path& path, const riser::Checkpoint
 }
 
 int run(const RunOptions& o) {
-  riser::app::RunSetup setup = o.resume.empty() ? riser::app::start_from_scene(o.scene, o.overrides, o.until_s)
-                                                 : riser::app::resume_from_checkpoint(o.resume, o.until_s);
+  riser::app::RunSetup setup = o.resume.empty()
+                                    ? riser::app::start_from_scene(o.scene, o.overrides, o.until_s, o.threads)
+                                    : riser::app::resume_from_checkpoint(o.resume, o.until_s, o.threads);
   const riser::Scene& scene = setup.scene;
   const riser::CheckpointScene& source = setup.source;
   std::filesystem::path out;
@@ -203,6 +205,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--until", opts.until_s, "Simulated end time in seconds (overrides time.end)")
       ->check(CLI::PositiveNumber);
   run_cmd->add_option("--out", opts.out, "Output directory (default: output.dir, or out/<scene name>)");
+  run_cmd->add_option("--threads", opts.threads,
+                      "Threads to step with (overrides engine.threads; 0 = automatic); the results do not "
+                      "depend on it, so a resumed run may change it")
+      ->check(CLI::Range(0, 256));
   run_cmd->add_flag("-q,--quiet", opts.quiet, "No progress output");
 
   CLI::App* check_cmd = app.add_subcommand("check", "Validate a scene file without running it");

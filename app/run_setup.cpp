@@ -26,7 +26,8 @@ std::filesystem::path default_out_dir(const Scene& s, const std::string& scene_f
   return std::filesystem::path("out") / std::filesystem::path(scene_file).stem();
 }
 
-RunSetup start_from_scene(const std::string& scene_file, const std::vector<std::string>& overrides, double until_s) {
+RunSetup start_from_scene(const std::string& scene_file, const std::vector<std::string>& overrides, double until_s,
+                          std::optional<int> threads) {
   const std::filesystem::path file(scene_file);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw SceneError({fmt::format("{}: cannot open the scene file", file.string())});
@@ -39,11 +40,13 @@ RunSetup start_from_scene(const std::string& scene_file, const std::vector<std::
   r.source.overrides = overrides;
   r.scene = parse_scene(r.source.text, file.string(), file.parent_path(), overrides);
   if (until_s > 0.0) r.scene.end_time_s = until_s;
+  if (threads) r.scene.engine.threads = *threads;
   r.sim = std::make_unique<Simulation>(r.scene);
   return r;
 }
 
-RunSetup resume_from_checkpoint(const std::filesystem::path& checkpoint, double until_s) {
+RunSetup resume_from_checkpoint(const std::filesystem::path& checkpoint, double until_s,
+                                std::optional<int> threads) {
   RunSetup r;
   r.payload = std::make_unique<std::string>(read_checkpoint_file(checkpoint));
   r.rest.emplace(*r.payload);
@@ -52,6 +55,7 @@ RunSetup resume_from_checkpoint(const std::filesystem::path& checkpoint, double 
     r.scene = parse_scene(r.source.text, r.source.source, std::filesystem::path(r.source.source).parent_path(),
                           r.source.overrides);
     if (until_s > 0.0) r.scene.end_time_s = until_s;
+    if (threads) r.scene.engine.threads = *threads;
     r.sim = std::make_unique<Simulation>(r.scene, *r.rest);
   } catch (const CheckpointError& e) {
     throw CheckpointError(fmt::format("{}: {}", checkpoint.string(), e.what()));

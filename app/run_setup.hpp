@@ -26,8 +26,12 @@ struct RunSetup {
 };
 
 // Throws SceneError, PlacementError or CheckpointError (naming the file) for bad input.
-RunSetup start_from_scene(const std::string& scene_file, const std::vector<std::string>& overrides, double until_s);
-RunSetup resume_from_checkpoint(const std::filesystem::path& checkpoint, double until_s);
+// threads, when given, replaces engine.threads: results do not depend on it, so it may
+// change on a resume too.
+RunSetup start_from_scene(const std::string& scene_file, const std::vector<std::string>& overrides, double until_s,
+                          std::optional<int> threads = std::nullopt);
+RunSetup resume_from_checkpoint(const std::filesystem::path& checkpoint, double until_s,
+                                std::optional<int> threads = std::nullopt);
 
 // Ctrl-C and SIGTERM set a flag that the stepping loops check at each step boundary.
 void install_interrupt_handler();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <numbers>
 #include <vector>
 
@@ -77,12 +78,13 @@ GasGradients gas_gradients(const GasSolver& gas, double x, double y) {
 void add_reaction(GasSolver& gas, const GasNodeWeights& w, Vec2 f, double depth) {
   // Force per unit volume once, not once per node: a division each costs more than the rest.
   const double volume = gas.dx() * gas.dy() * depth;
-  const double sx = f.x / volume, sy = f.y / volume;
-  Field2D& source_x = gas.source_x();
-  Field2D& source_y = gas.source_y();
+  add_reaction_density(gas.source_x(), gas.source_y(), w, {f.x / volume, f.y / volume});
+}
+
+void add_reaction_density(Field2D& source_x, Field2D& source_y, const GasNodeWeights& w, Vec2 s) {
   for (int k = 0; k < 4; ++k) {
-    source_x(w.u.i[k], w.u.j[k]) -= w.u.w[k] * sx;
-    source_y(w.v.i[k], w.v.j[k]) -= w.v.w[k] * sy;
+    source_x(w.u.i[k], w.u.j[k]) -= w.u.w[k] * s.x;
+    source_y(w.v.i[k], w.v.j[k]) -= w.v.w[k] * s.y;
   }
 }
 
@@ -91,6 +93,9 @@ void add_reaction(GasSolver& gas, double x, double y, Vec2 f, double depth) {
 }
 
 namespace {
+
+// Rows of the grid below which the void fraction's conversion stays on one thread.
+constexpr std::size_t kMinParallelRows = 64;
 
 // One particle's share of the solid area: up to four cells (a disk no wider than a cell
 // touches at most a 2 x 2 block), or none when it must be done the general way.
@@ -171,40 +176,53 @@ void compute_void_fraction(const ParticleArrays& p, PorosityModel model, GasSolv
   const GasGridSpec& g = gas.grid();
   const double dx = gas.dx(), dy = gas.dy(), cell = dx * dy;
   const bool wrap = periodic_x(g);
-  // The shares are computed in parallel (the closed-form areas are the cost), then summed
-  // in particle order on one thread, so the field does not depend on the number of threads.
-  // The caller's scratch, named through a reference: a thread_local used by name inside
-  // the lambda would be each worker's own.
-  thread_local std::vector<AreaShare> scratch;
-  std::vector<AreaShare>& shares = scratch;
-  shares.resize(p.size());
-  auto compute = [&](std::size_t begin, std::size_t end) {
-    for (std::size_t n = begin; n < end; ++n) shares[n] = area_share(g, dx, dy, wrap, p.x[n], p.y[n], p.radius[n]);
+  // The solid area summed per fixed part of the particles, each by the thread that computes
+  // its shares (the closed-form areas are the cost), then the parts added cell by cell in
+  // part order: the field does not depend on the number of threads, and no particle's
+  // share crosses between the cores. The caller's fields, named through a reference: a
+  // thread_local used by name inside the lambda would be each worker's own.
+  thread_local std::array<Field2D, kFixedSumParts> part_fields;
+  std::array<Field2D, kFixedSumParts>& solid_parts = part_fields;
+  auto sum_part = [&](std::size_t part, std::size_t begin, std::size_t end) {
+    Field2D& solid = solid_parts[part];
+    if (solid.nx() != g.nx || solid.ny() != g.ny) solid = Field2D(g.nx, g.ny);
+    solid.fill(0.0);
+    for (std::size_t n = begin; n < end; ++n) {
+      const double r = p.radius[n], cx = p.x[n], cy = p.y[n];
+      const AreaShare s = area_share(g, dx, dy, wrap, cx, cy, r);
+      if (!s.general) {
+        for (int k = 0; k < s.count; ++k) solid(s.column[k], s.row[k]) += s.area[k];
+        continue;
+      }
+      const CellSpan c = cells_touched(g, dx, dy, cx, cy, r);
+      for (int i = c.i0; i <= c.i1; ++i) {
+        const int ic = wrapped_column(g, i, wrap);
+        if (ic < 0) continue;
+        for (int j = c.j0; j <= c.j1; ++j)
+          solid(ic, j) += disk_rectangle_overlap(cx, cy, r, i * dx, j * dy, (i + 1) * dx, (j + 1) * dy);
+      }
+    }
   };
-  if (pool) pool->for_each_chunk(p.size(), compute);
-  else compute(0, p.size());
-
-  // The solid area is summed in the void-fraction field itself, then converted in place.
-  Field2D& solid = gas.void_fraction_next();
-  solid.fill(0.0);
-  for (std::size_t n = 0; n < p.size(); ++n) {
-    const AreaShare& s = shares[n];
-    if (!s.general) {
-      for (int k = 0; k < s.count; ++k) solid(s.column[k], s.row[k]) += s.area[k];
-      continue;
-    }
-    const double r = p.radius[n], cx = p.x[n], cy = p.y[n];
-    const CellSpan c = cells_touched(g, dx, dy, cx, cy, r);
-    for (int i = c.i0; i <= c.i1; ++i) {
-      const int ic = wrapped_column(g, i, wrap);
-      if (ic < 0) continue;
-      for (int j = c.j0; j <= c.j1; ++j)
-        solid(ic, j) += disk_rectangle_overlap(cx, cy, r, i * dx, j * dy, (i + 1) * dx, (j + 1) * dy);
-    }
+  if (pool) {
+    pool->for_each_fixed_part(p.size(), kFixedSumParts, sum_part);
+  } else {
+    for (std::size_t part = 0; part < kFixedSumParts; ++part)
+      sum_part(part, p.size() * part / kFixedSumParts, p.size() * (part + 1) / kFixedSumParts);
   }
-  for (int j = 0; j < g.ny; ++j)
-    for (int i = 0; i < g.nx; ++i)
-      solid(i, j) = void_fraction_3d(std::max(0.0, 1.0 - solid(i, j) / cell), model);
+
+  // The parts added and converted, rows shared among the threads.
+  Field2D& eps = gas.void_fraction_next();
+  auto convert = [&](std::size_t row_begin, std::size_t row_end) {
+    for (int j = static_cast<int>(row_begin); j < static_cast<int>(row_end); ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        double solid = solid_parts[0](i, j);
+        for (std::size_t part = 1; part < kFixedSumParts; ++part) solid += solid_parts[part](i, j);
+        eps(i, j) = void_fraction_3d(std::max(0.0, 1.0 - solid / cell), model);
+      }
+  };
+  const auto rows = static_cast<std::size_t>(g.ny);
+  if (pool) pool->for_each_chunk(rows, convert, kMinParallelRows);
+  else convert(0, rows);
 }
 
 }  // namespace riser

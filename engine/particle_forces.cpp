@@ -24,9 +24,12 @@ double drag_coefficient(double re) {
 
 double voidage_function(double eps) { return positive_power(eps, -2.7); }
 
+double drag_per_slip_given(double cd, double w, double voidage, double d, const GasState& gas) {
+  return 0.125 * kPi * d * d * cd * gas.density_kg_m3 * w * voidage;
+}
+
 double drag_per_slip(double w, double eps, double voidage, double d, const GasState& gas) {
-  const double re = particle_reynolds(eps, w, d, gas);
-  return 0.125 * kPi * d * d * drag_coefficient(re) * gas.density_kg_m3 * w * voidage;
+  return drag_per_slip_given(drag_coefficient(particle_reynolds(eps, w, d, gas)), w, voidage, d, gas);
 }
 
 Vec2 drag_force(Vec2 slip, double eps, double d, const GasState& gas) {

@@ -24,6 +24,10 @@ Vec2 drag_force(Vec2 slip, double eps, double diameter_m, const GasState& gas);
 // drag_per_slip(|w|, eps, voidage_function(eps), d, gas) w, bit for bit.
 double voidage_function(double eps);
 double drag_per_slip(double slip_speed, double eps, double voidage, double diameter_m, const GasState& gas);
+// drag_per_slip with its drag coefficient computed beforehand, drag_coefficient(Re_p), bit
+// for bit, so that a loop can compute the coefficients of many particles in one pass.
+double drag_per_slip_given(double drag_coefficient, double slip_speed, double voidage, double diameter_m,
+                           const GasState& gas);
 
 // Table 1, Saffman (1965) with Mei's (1992) correction, for the gradient
 // chi = d(u_y - v_y)/dx (MODEL.md 4: Re_chi = rho |chi| d^2 / (4 mu), xi = d |chi| / (2 |w|)).

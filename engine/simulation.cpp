@@ -1,6 +1,7 @@
 #include "engine/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -301,60 +302,102 @@ void Simulation::apply_gas_forces() {
   // interpolated to each particle (MODEL.md 6) and eps of the particle's gas cell. The
   // forces are kept for gas_sources, whose reaction drives the next gas step.
   GasSolver& gas = *gas_;
-  gas_force_.resize(particles_.size());
   const GasState state{scene_.gas.properties.density(), scene_.gas.properties.viscosity_pa_s};
   const Field2D& eps = gas.void_fraction();
   const int nx = gas.grid().nx, ny = gas.grid().ny;
   const double dt = scene_.dt_s;
   const ForceSpec& forces = scene_.forces;
-  gas_weights_.resize(particles_.size());
-  gas_depth_.resize(particles_.size());
   drag_stiffness_.resize(particles_.size());
   const GasNodeLattices lattices(gas.grid());
-  const double inv_dx = 1.0 / gas.dx(), inv_dy = 1.0 / gas.dy();
+  const double inv_dx = 1.0 / gas.dx(), inv_dy = 1.0 / gas.dy(), cell_area = gas.dx() * gas.dy();
+  const bool reaction = scene_.forces.two_way;
   // Each particle's force depends on its own state and the gas alone: the loop is shared
-  // among the threads, each writing only its own particles.
-  pool_->for_each_chunk(particles_.size(), [&](std::size_t begin, std::size_t end) {
+  // among the threads, each writing only its own particles and its part's reaction.
+  pool_->for_each_fixed_part(particles_.size(), kFixedSumParts, [&](std::size_t part, std::size_t begin,
+                                                                    std::size_t end) {
+    Field2D& reaction_x = reaction_x_[part];
+    Field2D& reaction_y = reaction_y_[part];
+    if (reaction) {
+      if (reaction_x.values().size() != gas.source_x().values().size()) {
+        reaction_x = gas.source_x();
+        reaction_y = gas.source_y();
+      }
+      reaction_x.fill(0.0);
+      reaction_y.fill(0.0);
+    }
     // Slots are kept sorted by cell, so neighbours in the loop mostly share a gas cell and
     // its voidage function (an exp and a log).
     int voidage_cell = -1;
     double voidage = 1.0;
-    for (std::size_t i = begin; i < end; ++i) {
-      const double x = particles_.x[i], y = particles_.y[i];
-      const int ci = std::clamp(floor_to_int(x * inv_dx), 0, nx - 1);
-      const int cj = std::clamp(floor_to_int(y * inv_dy), 0, ny - 1);
-      const double d = 2.0 * particles_.radius[i], e = eps(ci, cj);
-      const GasNodeWeights w = gas_node_weights(lattices, x, y);
-      const Vec2 slip = interpolate_gas_velocity(gas, w) - Vec2{particles_.vx[i], particles_.vy[i]};
-      const double speed = norm(slip);
-      Vec2 f;
-      // dt / tau of the explicit drag update, tau = m |w| / |F_drag| = m / k (engine/stability.hpp).
-      drag_stiffness_[i] = 0.0;
-      if (forces.drag && speed > 0.0) {
-        if (const int cell = cj * nx + ci; cell != voidage_cell) {
-          voidage_cell = cell;
-          voidage = voidage_function(e);
+    // In blocks, one pass per part: each particle's force is a long chain of dependent
+    // latencies (a square root, a log and an exp, two divisions), and a pass over a block
+    // lets the core overlap the chains of many particles. Each particle's arithmetic is
+    // the same as one at a time, bit for bit.
+    constexpr std::size_t kBlock = 64;
+    struct Slip {
+      GasNodeWeights nodes;
+      Vec2 w;
+      double speed, eps, voidage, diameter, drag_coefficient;
+    };
+    std::array<Slip, kBlock> block;
+    for (std::size_t b = begin; b < end; b += kBlock) {
+      const std::size_t n = std::min(kBlock, end - b);
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t i = b + k;
+        const double x = particles_.x[i], y = particles_.y[i];
+        const int ci = std::clamp(floor_to_int(x * inv_dx), 0, nx - 1);
+        const int cj = std::clamp(floor_to_int(y * inv_dy), 0, ny - 1);
+        Slip& s = block[k];
+        s.diameter = 2.0 * particles_.radius[i];
+        s.eps = eps(ci, cj);
+        s.nodes = gas_node_weights(lattices, x, y);
+        s.w = interpolate_gas_velocity(gas, s.nodes) - Vec2{particles_.vx[i], particles_.vy[i]};
+        s.speed = norm(s.w);
+        if (forces.drag && s.speed > 0.0) {
+          if (const int cell = cj * nx + ci; cell != voidage_cell) {
+            voidage_cell = cell;
+            voidage = voidage_function(s.eps);
+          }
         }
-        const double k = drag_per_slip(speed, e, voidage, d, state);
-        f = k * slip;
-        drag_stiffness_[i] = dt * k / particles_.mass[i];
+        s.voidage = voidage;
       }
-      if (forces.needs_gradients()) {
-        // Gradients only when a lift force or the torque is on (issue 3: skip what is unused).
-        const GasGradients grad = gas_gradients(gas, w);
-        // Eq. 7: omega_r = omega - (1/2) curl u.
-        const double omega_r = particles_.omega[i] - 0.5 * grad.vorticity;
-        if (forces.shear_lift) f += shear_lift_force(slip, grad.dvdx, e, d, state);
-        if (forces.magnus_lift) f += magnus_force(slip, omega_r, e, d, state);
-        if (forces.fluid_torque)
-          particles_.omega[i] += dt * fluid_torque(omega_r, d, state) / particles_.inertia[i];
+      if (forces.drag)
+        for (std::size_t k = 0; k < n; ++k) {
+          Slip& s = block[k];
+          if (s.speed > 0.0) s.drag_coefficient = drag_coefficient(particle_reynolds(s.eps, s.speed, s.diameter, state));
+        }
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t i = b + k;
+        const Slip& s = block[k];
+        const double d = s.diameter, e = s.eps;
+        const Vec2 slip = s.w;
+        Vec2 f;
+        // dt / tau of the explicit drag update, tau = m |w| / |F_drag| = m / k (engine/stability.hpp).
+        drag_stiffness_[i] = 0.0;
+        if (forces.drag && s.speed > 0.0) {
+          const double k_slip = drag_per_slip_given(s.drag_coefficient, s.speed, s.voidage, d, state);
+          f = k_slip * slip;
+          drag_stiffness_[i] = dt * k_slip / particles_.mass[i];
+        }
+        if (forces.needs_gradients()) {
+          // Gradients only when a lift force or the torque is on (issue 3: skip what is unused).
+          const GasGradients grad = gas_gradients(gas, s.nodes);
+          // Eq. 7: omega_r = omega - (1/2) curl u.
+          const double omega_r = particles_.omega[i] - 0.5 * grad.vorticity;
+          if (forces.shear_lift) f += shear_lift_force(slip, grad.dvdx, e, d, state);
+          if (forces.magnus_lift) f += magnus_force(slip, omega_r, e, d, state);
+          if (forces.fluid_torque)
+            particles_.omega[i] += dt * fluid_torque(omega_r, d, state) / particles_.inertia[i];
+        }
+        const double dt_over_m = dt / particles_.mass[i];
+        particles_.vx[i] += dt_over_m * f.x;
+        particles_.vy[i] += dt_over_m * f.y;
+        if (reaction) {
+          // add_reaction's arithmetic, bit for bit.
+          const double volume = cell_area * d;
+          add_reaction_density(reaction_x, reaction_y, s.nodes, {f.x / volume, f.y / volume});
+        }
       }
-      const double dt_over_m = dt / particles_.mass[i];
-      particles_.vx[i] += dt_over_m * f.x;
-      particles_.vy[i] += dt_over_m * f.y;
-      gas_force_[i] = f;
-      gas_weights_[i] = w;
-      gas_depth_[i] = d;
     }
   });
   check_drag_stability();
@@ -381,13 +424,24 @@ void Simulation::check_drag_stability() {
 
 void Simulation::return_gas_sources() {
   // MODEL.md 6: each particle's reaction on the nodes it was interpolated from, with the
-  // same weights, kept by gas_forces (the free flight beside may move and reorder the
-  // particles meanwhile). Summed in particle order on one thread, so the sources do not
-  // depend on the number of threads.
+  // same weights, summed by gas_forces per part of the slots in slot order; the parts are
+  // added here in part order.
   GasSolver& gas = *gas_;
-  gas.source_x().fill(0.0);
-  gas.source_y().fill(0.0);
-  for (std::size_t i = 0; i < gas_force_.size(); ++i) add_reaction(gas, gas_weights_[i], gas_force_[i], gas_depth_[i]);
+  std::vector<double>& sx = gas.source_x().values();
+  std::vector<double>& sy = gas.source_y().values();
+  if (reaction_x_[0].values().size() != sx.size()) {  // no forces yet
+    std::fill(sx.begin(), sx.end(), 0.0);
+    std::fill(sy.begin(), sy.end(), 0.0);
+    return;
+  }
+  sx = reaction_x_[0].values();
+  sy = reaction_y_[0].values();
+  for (std::size_t p = 1; p < kFixedSumParts; ++p) {
+    const std::vector<double>& rx = reaction_x_[p].values();
+    const std::vector<double>& ry = reaction_y_[p].values();
+    for (std::size_t k = 0; k < sx.size(); ++k) sx[k] += rx[k];
+    for (std::size_t k = 0; k < sy.size(); ++k) sy[k] += ry[k];
+  }
 }
 
 void Simulation::remove_outflow() {

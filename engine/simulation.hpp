@@ -2,6 +2,7 @@
 // One run of a scene: the fixed external-force step of MODEL.md 3 with the collisions inside
 // it processed sequentially. The step is an explicit list of stages built from the scene, so
 // a scene gets only the stages it needs; each stage is timed into the profile.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -122,9 +123,12 @@ class Simulation {
   Random feed_rng_{0};
   std::unique_ptr<GasSolver> gas_;
   GasStepReport gas_report_;
-  std::vector<Vec2> gas_force_;  // per slot, from gas_forces to gas_sources in one step
-  std::vector<GasNodeWeights> gas_weights_;  // per slot, likewise
-  std::vector<double> gas_depth_;            // per slot, likewise: the slab depth d_p, m
+  // The gas's reaction to the forces, from gas_forces to gas_sources in one step: summed
+  // per part of the particle slots by the thread that computed their forces (data kept per
+  // particle would cross between the cores twice a step), then the parts added in order.
+  // The parts are fixed (kFixedSumParts), not one per thread, so that the sums do not
+  // depend on the number of threads.
+  std::array<Field2D, kFixedSumParts> reaction_x_, reaction_y_;
   std::vector<double> drag_stiffness_;       // per slot: dt / tau of the drag update
   double max_drag_stiffness_ = 0.0;          // the largest seen by this process
   std::unique_ptr<WorkerPool> pool_;

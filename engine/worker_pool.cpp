@@ -69,6 +69,24 @@ void WorkerPool::for_each_part(std::size_t n, const Part& body, std::size_t min_
       min_parallel);
 }
 
+void WorkerPool::for_each_fixed_part(std::size_t n, std::size_t parts, const Part& body, std::size_t min_parallel) {
+  auto run_parts = [&](std::size_t first, std::size_t last) {
+    for (std::size_t p = first; p < last; ++p) body(p, n * p / parts, n * (p + 1) / parts);
+  };
+  if (parts_ == 1 || n < min_parallel) {
+    run_parts(0, parts);
+    return;
+  }
+  // One chunk per thread, thread t taking parts [parts t / threads, parts (t + 1) / threads).
+  const std::size_t threads = parts_;
+  for_each_chunk(
+      threads,
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t t = begin; t < end; ++t) run_parts(parts * t / threads, parts * (t + 1) / threads);
+      },
+      0);
+}
+
 void WorkerPool::side_by_side(const std::function<void()>& mine, const std::function<void()>& theirs) {
   if (parts_ == 1) {
     mine();

@@ -20,6 +20,12 @@
 
 namespace riser {
 
+// Sums over particles that must not depend on the number of threads are split into this
+// many fixed parts (WorkerPool::for_each_fixed_part), each summed in index order by one
+// thread, and the parts then added in part order: two, as the machines this code is tuned
+// for have two cores, whose caches each keep their own part.
+inline constexpr std::size_t kFixedSumParts = 2;
+
 class WorkerPool {
  public:
   using Chunk = std::function<void(std::size_t begin, std::size_t end)>;
@@ -41,6 +47,13 @@ class WorkerPool {
   // results kept per chunk (a maximum, a list) and combined afterwards in part order.
   using Part = std::function<void(std::size_t part, std::size_t begin, std::size_t end)>;
   void for_each_part(std::size_t n, const Part& body, std::size_t min_parallel = kMinParallel);
+
+  // Splits [0, n) into `parts` chunks fixed by n and parts alone, part p being
+  // [n p / parts, n (p + 1) / parts), and runs them over the threads, a thread taking a
+  // contiguous run of parts (one each when the counts match). For results kept per part and
+  // combined in part order that must not depend on the number of threads, such as sums
+  // accumulated per part: with fewer threads than parts a thread runs several in turn.
+  void for_each_fixed_part(std::size_t n, std::size_t parts, const Part& body, std::size_t min_parallel = kMinParallel);
 
   // Runs two independent tasks at once, `mine` on the caller and `theirs` on the first
   // worker, and returns when both are done; with one thread, one after the other. The

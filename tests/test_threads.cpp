@@ -40,6 +40,30 @@ TEST(WorkerPool, EachChunkKnowsItsPartAndThePartsRunInIndexOrder) {
   }
 }
 
+TEST(WorkerPool, FixedPartsDoNotDependOnTheThreads) {
+  // Per-part sums combined in part order give the same bits on any number of threads only if
+  // part p always covers the same indices and runs exactly once.
+  for (int threads : {1, 2, 3, 4}) {
+    WorkerPool pool(threads);
+    for (std::size_t parts : {1u, 2u, 3u}) {
+      for (std::size_t n : {0u, 1u, 5u, 1000u, 4097u}) {
+        std::vector<int> part_of(n, -1), runs(parts, 0);
+        pool.for_each_fixed_part(n, parts, [&](std::size_t part, std::size_t b, std::size_t e) {
+          ASSERT_LT(part, parts);
+          ++runs[part];
+          ASSERT_EQ(b, n * part / parts);
+          ASSERT_EQ(e, n * (part + 1) / parts);
+          for (std::size_t i = b; i < e; ++i) part_of[i] = static_cast<int>(part);
+        }, 1);
+        for (int r : runs) ASSERT_EQ(r, 1) << threads << " threads, " << parts << " parts, n = " << n;
+        // Every index covered; the bounds above fix which part covers it.
+        for (std::size_t i = 0; i < n; ++i)
+          ASSERT_GE(part_of[i], 0) << threads << " threads, " << parts << " parts, n = " << n << ", i = " << i;
+      }
+    }
+  }
+}
+
 TEST(WorkerPool, EveryIndexRunsExactlyOnce) {
   for (int threads : {1, 2, 3}) {
     WorkerPool pool(threads, std::chrono::microseconds(0));  // sleep at once: the wake-up path
