@@ -307,7 +307,6 @@ void Simulation::apply_gas_forces() {
   const int nx = gas.grid().nx, ny = gas.grid().ny;
   const double dt = scene_.dt_s;
   const ForceSpec& forces = scene_.forces;
-  drag_stiffness_.resize(particles_.size());
   const GasNodeLattices lattices(gas.grid());
   const double inv_dx = 1.0 / gas.dx(), inv_dy = 1.0 / gas.dy(), cell_area = gas.dx() * gas.dy();
   const bool reaction = scene_.forces.two_way;
@@ -317,6 +316,13 @@ void Simulation::apply_gas_forces() {
                                                                     std::size_t end) {
     Field2D& reaction_x = reaction_x_[part];
     Field2D& reaction_y = reaction_y_[part];
+    // The stiffest particle, the first of equals, kept here rather than in a pass over
+    // every particle afterwards: a NaN counts as the stiffest (check_drag_stability).
+    Stiffest stiffest{0.0, begin};
+    auto offer_stiffness = [&](double dt_over_tau, std::size_t slot) {
+      if (!std::isnan(stiffest.dt_over_tau) && (std::isnan(dt_over_tau) || dt_over_tau > stiffest.dt_over_tau))
+        stiffest = {dt_over_tau, slot};
+    };
     if (reaction) {
       if (reaction_x.values().size() != gas.source_x().values().size()) {
         reaction_x = gas.source_x();
@@ -372,12 +378,11 @@ void Simulation::apply_gas_forces() {
         const double d = s.diameter, e = s.eps;
         const Vec2 slip = s.w;
         Vec2 f;
-        // dt / tau of the explicit drag update, tau = m |w| / |F_drag| = m / k (engine/stability.hpp).
-        drag_stiffness_[i] = 0.0;
         if (forces.drag && s.speed > 0.0) {
           const double k_slip = drag_per_slip_given(s.drag_coefficient, s.speed, s.voidage, d, state);
           f = k_slip * slip;
-          drag_stiffness_[i] = dt * k_slip / particles_.mass[i];
+          // dt / tau of the explicit drag update, tau = m |w| / |F_drag| = m / k (engine/stability.hpp).
+          offer_stiffness(dt * k_slip / particles_.mass[i], i);
         }
         if (forces.needs_gradients()) {
           // Gradients only when a lift force or the torque is on (issue 3: skip what is unused).
@@ -399,6 +404,7 @@ void Simulation::apply_gas_forces() {
         }
       }
     }
+    stiffest_[part] = stiffest;
   });
   check_drag_stability();
 }
@@ -406,19 +412,22 @@ void Simulation::apply_gas_forces() {
 void Simulation::check_drag_stability() {
   // The explicit update w_{n+1} = (1 - dt/tau) w_n diverges for dt/tau > 2: stop before
   // free flight carries the overshoot into the collisions, and say which particle.
-  std::size_t worst = 0;
-  for (std::size_t i = 1; i < drag_stiffness_.size(); ++i)
-    if (drag_stiffness_[i] > drag_stiffness_[worst]) worst = i;
-  if (drag_stiffness_.empty()) return;
-  max_drag_stiffness_ = std::max(max_drag_stiffness_, drag_stiffness_[worst]);
-  if (!(drag_stiffness_[worst] <= 2.0)) {
-    const double tau = scene_.dt_s / drag_stiffness_[worst];
+  if (particles_.empty()) return;
+  Stiffest worst = stiffest_[0];  // the parts in order: the first of equals, a NaN first
+  for (std::size_t part = 1; part < kFixedSumParts; ++part)
+    if (!std::isnan(worst.dt_over_tau) &&
+        (std::isnan(stiffest_[part].dt_over_tau) || stiffest_[part].dt_over_tau > worst.dt_over_tau))
+      worst = stiffest_[part];
+  max_drag_stiffness_ = std::max(max_drag_stiffness_, worst.dt_over_tau);
+  if (!(worst.dt_over_tau <= 2.0)) {
+    const std::size_t i = worst.slot;
+    const double tau = scene_.dt_s / worst.dt_over_tau;
     throw StepFailure(fmt::format(
         "the drag update went unstable at t = {:g} s: particle {} at ({:g}, {:g}) m, velocity ({:g}, {:g}) m/s, "
         "relaxes its slip in tau = {:.3g} s, and the explicit force step needs dt <= 2 tau = {:.3g} s "
         "(dt = {:g} s); reduce time.dt",
-        time(), particles_.id[worst], particles_.x[worst], particles_.y[worst], particles_.vx[worst],
-        particles_.vy[worst], tau, 2.0 * tau, scene_.dt_s));
+        time(), particles_.id[i], particles_.x[i], particles_.y[i], particles_.vx[i], particles_.vy[i], tau,
+        2.0 * tau, scene_.dt_s));
   }
 }
 

@@ -129,7 +129,12 @@ class Simulation {
   // The parts are fixed (kFixedSumParts), not one per thread, so that the sums do not
   // depend on the number of threads.
   std::array<Field2D, kFixedSumParts> reaction_x_, reaction_y_;
-  std::vector<double> drag_stiffness_;       // per slot: dt / tau of the drag update
+  // Per part of the force loop: its stiffest particle's dt / tau of the drag update.
+  struct Stiffest {
+    double dt_over_tau = 0.0;
+    std::size_t slot = 0;
+  };
+  std::array<Stiffest, kFixedSumParts> stiffest_;
   double max_drag_stiffness_ = 0.0;          // the largest seen by this process
   std::unique_ptr<WorkerPool> pool_;
 };

@@ -60,6 +60,10 @@ TEST(Cli, UsageErrorsExitWith2) {
   EXPECT_EQ(riser("").status, 2);
   EXPECT_EQ(riser("frobnicate").status, 2);
   EXPECT_EQ(riser("run /no/such/scene.toml").status, 2);
+  const std::string scene = std::string(RISER_PRESETS_DIR) + "/granular-gas.toml";
+  const auto r = riser("run " + scene + " --threads -1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--threads"), std::string::npos) << r.output;
 }
 
 TEST(Cli, BadSceneValuesExitWith2NamingTheKey) {
@@ -236,7 +240,9 @@ std::string slurp_file(const fs::path& p) {
 
 TEST(Cli, ResumedRunMatchesTheUninterruptedOne) {
   // The teaching riser (gas, feed, outflow, statistics): 0 -> 0.1 s in one run, with
-  // checkpoints along the way, against 0 -> 0.05 s resumed to 0.1 s.
+  // checkpoints along the way, against 0 -> 0.05 s resumed to 0.1 s on three threads
+  // (--threads: the results do not depend on the number, and the first runs take the
+  // machine's).
   const std::string scene = std::string(RISER_PRESETS_DIR) + "/riser-section.toml";
   const std::string common = " -q --set statistics.average_from=0.02";
   const auto whole = temp_dir("resume_whole"), part = temp_dir("resume_part");
@@ -244,7 +250,7 @@ TEST(Cli, ResumedRunMatchesTheUninterruptedOne) {
                   whole.string()).status, 0);
   ASSERT_EQ(riser("run " + scene + common + " --until 0.05 --out " + part.string()).status, 0);
   ASSERT_TRUE(fs::exists(part / "checkpoint.rck"));
-  const auto r = riser("run --resume " + (part / "checkpoint.rck").string() + " --until 0.1");
+  const auto r = riser("run --resume " + (part / "checkpoint.rck").string() + " --until 0.1 --threads 3");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("resumed at t = 0.05 s"), std::string::npos) << r.output;
   for (const char* f : {"particles.csv", "timeseries.csv", "gas.csv", "profile_0.200m.csv", "clusters.csv"})
