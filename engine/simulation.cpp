@@ -275,7 +275,7 @@ void Simulation::step() {
   ++steps_;
   // Garbage must not propagate: stop at the first step that leaves a non-finite or
   // non-physical state, and say where (engine/stability.hpp).
-  if (auto unstable = find_instability(*this)) throw StepFailure("the state went unstable " + *unstable);
+  if (auto unstable = find_instability(*this, pool_.get())) throw StepFailure("the state went unstable " + *unstable);
 }
 
 void Simulation::run_until(double t_s) {
@@ -377,12 +377,13 @@ void Simulation::apply_gas_forces() {
         const Slip& s = block[k];
         const double d = s.diameter, e = s.eps;
         const Vec2 slip = s.w;
+        const double inv_m = 1.0 / particles_.mass[i];  // one division for the stiffness and the update
         Vec2 f;
         if (forces.drag && s.speed > 0.0) {
           const double k_slip = drag_per_slip_given(s.drag_coefficient, s.speed, s.voidage, d, state);
           f = k_slip * slip;
           // dt / tau of the explicit drag update, tau = m |w| / |F_drag| = m / k (engine/stability.hpp).
-          offer_stiffness(dt * k_slip / particles_.mass[i], i);
+          offer_stiffness(dt * k_slip * inv_m, i);
         }
         if (forces.needs_gradients()) {
           // Gradients only when a lift force or the torque is on (issue 3: skip what is unused).
@@ -394,13 +395,12 @@ void Simulation::apply_gas_forces() {
           if (forces.fluid_torque)
             particles_.omega[i] += dt * fluid_torque(omega_r, d, state) / particles_.inertia[i];
         }
-        const double dt_over_m = dt / particles_.mass[i];
+        const double dt_over_m = dt * inv_m;
         particles_.vx[i] += dt_over_m * f.x;
         particles_.vy[i] += dt_over_m * f.y;
         if (reaction) {
-          // add_reaction's arithmetic, bit for bit.
-          const double volume = cell_area * d;
-          add_reaction_density(reaction_x, reaction_y, s.nodes, {f.x / volume, f.y / volume});
+          const double per_volume = 1.0 / (cell_area * d);
+          add_reaction_density(reaction_x, reaction_y, s.nodes, {f.x * per_volume, f.y * per_volume});
         }
       }
     }
@@ -462,10 +462,20 @@ void Simulation::remove_outflow() {
            (d.side(Side::bottom) == BoundaryKind::outflow && particles_.y[i] < 0.0) ||
            (d.side(Side::top) == BoundaryKind::outflow && particles_.y[i] > d.height);
   };
+  // Found by the threads, each over the slots its loops wrote, then removed from the last
+  // down: a slot refilled from the end takes a particle already kept, so the same ones go.
+  leaving_.resize(static_cast<std::size_t>(pool_->threads()));
+  for (auto& found : leaving_) found.clear();  // a short loop runs as part 0 alone
+  pool_->for_each_part(particles_.size(), [&](std::size_t part, std::size_t begin, std::size_t end) {
+    std::vector<std::size_t>& found = leaving_[part];
+    for (std::size_t i = begin; i < end; ++i)
+      if (beyond(i)) found.push_back(i);
+  });
   bool any = false;
-  for (std::size_t i = particles_.size(); i-- > 0;) {
-    if (beyond(i)) {
-      particles_.swap_remove(i);
+  for (std::size_t part = leaving_.size(); part-- > 0;) {
+    const std::vector<std::size_t>& found = leaving_[part];
+    for (std::size_t k = found.size(); k-- > 0;) {
+      particles_.swap_remove(found[k]);
       ++removed_;
       any = true;
     }

@@ -10,8 +10,13 @@
 #include "engine/gas_solver.hpp"
 #include "engine/particle_forces.hpp"
 #include "engine/simulation.hpp"
+#include "engine/worker_pool.hpp"
 
 namespace riser {
+namespace {
+// Grid rows below which the gas's scan stays on one thread.
+constexpr std::size_t kMinParallelRows = 64;
+}  // namespace
 
 std::optional<DtLimit> gas_dt_limit(const Scene& s) {
   if (!s.gas.enabled) return std::nullopt;
@@ -74,7 +79,23 @@ std::string gas_hint(const GasSolver& gas, double dt) {
 
 }  // namespace
 
-std::optional<std::string> find_instability(const Simulation& sim) {
+namespace {
+
+// Whether sound(begin, end) holds on every chunk of [0, n), the chunks shared among the
+// pool's threads when there is one.
+template <class Sound>
+bool sound_everywhere(WorkerPool* pool, std::size_t n, std::size_t min_parallel, const Sound& sound) {
+  if (!pool) return sound(0, n);
+  std::vector<char> part_sound(static_cast<std::size_t>(pool->threads()), 1);
+  pool->for_each_part(
+      n, [&](std::size_t part, std::size_t begin, std::size_t end) { part_sound[part] = sound(begin, end) ? 1 : 0; },
+      min_parallel);
+  return std::all_of(part_sound.begin(), part_sound.end(), [](char c) { return c != 0; });
+}
+
+}  // namespace
+
+std::optional<std::string> find_instability(const Simulation& sim, WorkerPool* pool) {
   const ParticleArrays& p = sim.particles();
   const Domain& d = sim.scene().domain;
   const double t = sim.time();
@@ -82,11 +103,13 @@ std::optional<std::string> find_instability(const Simulation& sim) {
   // |v| <= max fails on infinity too); only then the slow pass finds what.
   const double margin = std::max(d.width, d.height);
   const double big = std::numeric_limits<double>::max();
-  bool all_sound = true;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    all_sound &= (p.x[i] > -margin) & (p.x[i] < d.width + margin) & (p.y[i] > -margin) &
-                 (p.y[i] < d.height + margin) & (std::abs(p.vx[i]) <= big) & (std::abs(p.vy[i]) <= big) &
-                 (std::abs(p.omega[i]) <= big);
+  const bool all_sound = sound_everywhere(pool, p.size(), WorkerPool::kMinParallel, [&](std::size_t b, std::size_t e) {
+    bool sound = true;
+    for (std::size_t i = b; i < e; ++i)
+      sound &= (p.x[i] > -margin) & (p.x[i] < d.width + margin) & (p.y[i] > -margin) & (p.y[i] < d.height + margin) &
+               (std::abs(p.vx[i]) <= big) & (std::abs(p.vy[i]) <= big) & (std::abs(p.omega[i]) <= big);
+    return sound;
+  });
   for (std::size_t i = 0; i < p.size() && !all_sound; ++i) {
     const bool finite = std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.vx[i]) &&
                         std::isfinite(p.vy[i]) && std::isfinite(p.omega[i]);
@@ -100,11 +123,15 @@ std::optional<std::string> find_instability(const Simulation& sim) {
   }
   if (const GasSolver* gas = sim.gas()) {
     const int nx = gas->grid().nx, ny = gas->grid().ny;
-    bool gas_sound = true;
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i)
-        gas_sound &= (gas->pressure()(i, j) > 0.0) & (gas->pressure()(i, j) <= big) &
-                     (std::abs(gas->u()(i, j)) <= big) & (std::abs(gas->v()(i, j)) <= big);
+    const bool gas_sound =
+        sound_everywhere(pool, static_cast<std::size_t>(ny), kMinParallelRows, [&](std::size_t b, std::size_t e) {
+          bool sound = true;
+          for (int j = static_cast<int>(b); j < static_cast<int>(e); ++j)
+            for (int i = 0; i < nx; ++i)
+              sound &= (gas->pressure()(i, j) > 0.0) & (gas->pressure()(i, j) <= big) &
+                       (std::abs(gas->u()(i, j)) <= big) & (std::abs(gas->v()(i, j)) <= big);
+          return sound;
+        });
     for (int j = 0; j < ny && !gas_sound; ++j)
       for (int i = 0; i < nx; ++i) {
         const double pr = gas->pressure()(i, j), u = gas->u()(i, j), v = gas->v()(i, j);

@@ -13,6 +13,8 @@
 
 namespace riser {
 
+class WorkerPool;
+
 class Simulation;
 
 struct DtLimit {
@@ -37,7 +39,8 @@ std::vector<std::string> dt_limit_violations(const Scene& s);
 
 // Non-finite or non-physical values in the particles or the gas (positions outside every
 // bound, NaN or infinite velocities, a pressure that is not positive), described with
-// where and when; nullopt when the state is sound.
-std::optional<std::string> find_instability(const Simulation& sim);
+// where and when; nullopt when the state is sound. With a pool, the threads share the
+// scan, each over the particles and rows its own loops wrote.
+std::optional<std::string> find_instability(const Simulation& sim, WorkerPool* pool = nullptr);
 
 }  // namespace riser
