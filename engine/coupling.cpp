@@ -25,13 +25,14 @@ GasNodeLattices::GasNodeLattices(const GasGridSpec& g) {
   const double dx = g.width_m / g.nx, dy = g.height_m / g.ny;
   const bool periodic_y = g.sides[2].kind == GasBoundaryKind::periodic;
   const int wrap_x = periodic_x(g) ? g.nx : 0, wrap_y = periodic_y ? g.ny : 0;
+  // The u field is (nx + 1) x ny, the v field nx x (ny + 1), each with a ghost on every side.
   u = {0.0, 0.5 * dy, 1.0 / dx, 1.0 / dy,
        prescribed(g, 0) && g.nx > 1 ? 1 : 0, prescribed(g, 1) && g.nx > 1 ? g.nx - 1 : g.nx,
-       0, g.ny - 1, wrap_x, wrap_y};
+       0, g.ny - 1, wrap_x, wrap_y, g.nx + 3};
   v = {0.5 * dx, 0.0, 1.0 / dx, 1.0 / dy,
        0, g.nx - 1,
        prescribed(g, 2) && g.ny > 1 ? 1 : 0, prescribed(g, 3) && g.ny > 1 ? g.ny - 1 : g.ny,
-       wrap_x, wrap_y};
+       wrap_x, wrap_y, g.nx + 2};
 }
 
 NodeWeights u_node_weights(const GasGridSpec& g, double x, double y) { return GasNodeLattices(g).u.weights(x, y); }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 
 #include "engine/gas_solver.hpp"
 #include "engine/floor_to_int.hpp"
@@ -28,30 +29,78 @@ struct NodeWeights {
 
 // A lattice of nodes at (x0 + a hx, y0 + b hy), a in [a_lo, a_hi], b in [b_lo, b_hi],
 // wrapped with period wrap_a (wrap_b) where the axis is periodic (0: not).
+// The same four nodes as offsets into the values of a field on the lattice
+// (Field2D::values(), row by row with its ghosts), for loops over many particles that
+// would otherwise repeat Field2D's index arithmetic at every node.
+struct NodeStencil {
+  std::array<std::uint32_t, 4> at{};
+  std::array<double, 4> w{};
+};
+
+// sum_k w_k f[at_k] and f[at_k] -= w_k value, node by node in order: the arithmetic of
+// interpolate_gas_velocity and add_reaction, bit for bit.
+inline double interpolate(const double* field, const NodeStencil& s) {
+  double v = 0.0;
+  for (int k = 0; k < 4; ++k) v += s.w[k] * field[s.at[k]];
+  return v;
+}
+inline void subtract_weighted(double* field, const NodeStencil& s, double value) {
+  for (int k = 0; k < 4; ++k) field[s.at[k]] -= s.w[k] * value;
+}
+
 struct NodeLattice {
   double x0, y0, inv_hx, inv_hy;
   int a_lo, a_hi, b_lo, b_hi, wrap_a, wrap_b;
+  int stride;  // the row length of a field on the lattice, ghosts included
+  // The lattice cell (a, b) holding (x, y) before folding, the folded columns and rows of its
+  // corners and the fractions across it.
+  struct Cell {
+    int a, b, a0, a1, b0, b1;
+    double fs, ft;
+  };
+  Cell cell(double x, double y) const;
   NodeWeights weights(double x, double y) const;
+  NodeStencil stencil(const Cell& c) const;
 };
 
-inline NodeWeights NodeLattice::weights(double x, double y) const {
+inline NodeLattice::Cell NodeLattice::cell(double x, double y) const {
   // Bilinear weights on the lattice; indices beyond its range are folded onto its ends, or
   // wrapped on a periodic axis.
   const double s = (x - x0) * inv_hx, t = (y - y0) * inv_hy;
   const int a = floor_to_int(s), b = floor_to_int(t);
-  const double fs = std::clamp(s - a, 0.0, 1.0), ft = std::clamp(t - b, 0.0, 1.0);
   auto fold = [](int k, int lo, int hi, int wrap) {
     if (wrap > 0) return ((k % wrap) + wrap) % wrap;
     return std::clamp(k, lo, hi);
   };
   // Two columns and two rows, folded once each, make the four nodes.
-  const int a0 = fold(a, a_lo, a_hi, wrap_a), a1 = fold(a + 1, a_lo, a_hi, wrap_a);
-  const int b0 = fold(b, b_lo, b_hi, wrap_b), b1 = fold(b + 1, b_lo, b_hi, wrap_b);
+  return {a,
+          b,
+          fold(a, a_lo, a_hi, wrap_a),
+          fold(a + 1, a_lo, a_hi, wrap_a),
+          fold(b, b_lo, b_hi, wrap_b),
+          fold(b + 1, b_lo, b_hi, wrap_b),
+          std::clamp(s - a, 0.0, 1.0),
+          std::clamp(t - b, 0.0, 1.0)};
+}
+
+inline NodeWeights NodeLattice::weights(double x, double y) const {
+  const Cell c = cell(x, y);
   NodeWeights nw;
-  nw.i = {a0, a1, a0, a1};
-  nw.j = {b0, b0, b1, b1};
-  nw.w = {(1 - fs) * (1 - ft), fs * (1 - ft), (1 - fs) * ft, fs * ft};
+  nw.i = {c.a0, c.a1, c.a0, c.a1};
+  nw.j = {c.b0, c.b0, c.b1, c.b1};
+  nw.w = {(1 - c.fs) * (1 - c.ft), c.fs * (1 - c.ft), (1 - c.fs) * c.ft, c.fs * c.ft};
   return nw;
+}
+
+inline NodeStencil NodeLattice::stencil(const Cell& c) const {
+  // Field2D's offset of (i, j): (j + 1) (nx + 2) + i + 1.
+  const auto row0 = static_cast<std::uint32_t>((c.b0 + 1) * stride + 1);
+  const auto row1 = static_cast<std::uint32_t>((c.b1 + 1) * stride + 1);
+  const auto a0 = static_cast<std::uint32_t>(c.a0), a1 = static_cast<std::uint32_t>(c.a1);
+  NodeStencil st;
+  st.at = {row0 + a0, row0 + a1, row1 + a0, row1 + a1};
+  st.w = {(1 - c.fs) * (1 - c.ft), c.fs * (1 - c.ft), (1 - c.fs) * c.ft, c.fs * c.ft};
+  return st;
 }
 
 // The two staggered lattices of a grid: u nodes at (i dx, (j + 1/2) dy), v nodes at

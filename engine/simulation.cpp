@@ -308,7 +308,9 @@ void Simulation::apply_gas_forces() {
   const double dt = scene_.dt_s;
   const ForceSpec& forces = scene_.forces;
   const GasNodeLattices lattices(gas.grid());
-  const double inv_dx = 1.0 / gas.dx(), inv_dy = 1.0 / gas.dy(), cell_area = gas.dx() * gas.dy();
+  const double cell_area = gas.dx() * gas.dy();
+  const double* gas_u = gas.u().values().data();
+  const double* gas_v = gas.v().values().data();
   const bool reaction = scene_.forces.two_way;
   // Each particle's force depends on its own state and the gas alone: the loop is shared
   // among the threads, each writing only its own particles and its part's reaction.
@@ -341,7 +343,7 @@ void Simulation::apply_gas_forces() {
     // the same as one at a time, bit for bit.
     constexpr std::size_t kBlock = 64;
     struct Slip {
-      GasNodeWeights nodes;
+      NodeStencil u_nodes, v_nodes;
       Vec2 w;
       double speed, eps, voidage, diameter, drag_coefficient;
     };
@@ -351,13 +353,17 @@ void Simulation::apply_gas_forces() {
       for (std::size_t k = 0; k < n; ++k) {
         const std::size_t i = b + k;
         const double x = particles_.x[i], y = particles_.y[i];
-        const int ci = std::clamp(floor_to_int(x * inv_dx), 0, nx - 1);
-        const int cj = std::clamp(floor_to_int(y * inv_dy), 0, ny - 1);
+        const NodeLattice::Cell u_cell = lattices.u.cell(x, y), v_cell = lattices.v.cell(x, y);
+        // The u lattice's columns and the v lattice's rows are the gas cells' (both start at 0).
+        const int ci = std::clamp(u_cell.a, 0, nx - 1);
+        const int cj = std::clamp(v_cell.b, 0, ny - 1);
         Slip& s = block[k];
         s.diameter = 2.0 * particles_.radius[i];
         s.eps = eps(ci, cj);
-        s.nodes = gas_node_weights(lattices, x, y);
-        s.w = interpolate_gas_velocity(gas, s.nodes) - Vec2{particles_.vx[i], particles_.vy[i]};
+        s.u_nodes = lattices.u.stencil(u_cell);
+        s.v_nodes = lattices.v.stencil(v_cell);
+        s.w = Vec2{interpolate(gas_u, s.u_nodes), interpolate(gas_v, s.v_nodes)} -
+              Vec2{particles_.vx[i], particles_.vy[i]};
         s.speed = norm(s.w);
         if (forces.drag && s.speed > 0.0) {
           if (const int cell = cj * nx + ci; cell != voidage_cell) {
@@ -387,7 +393,7 @@ void Simulation::apply_gas_forces() {
         }
         if (forces.needs_gradients()) {
           // Gradients only when a lift force or the torque is on (issue 3: skip what is unused).
-          const GasGradients grad = gas_gradients(gas, s.nodes);
+          const GasGradients grad = gas_gradients(gas, gas_node_weights(lattices, particles_.x[i], particles_.y[i]));
           // Eq. 7: omega_r = omega - (1/2) curl u.
           const double omega_r = particles_.omega[i] - 0.5 * grad.vorticity;
           if (forces.shear_lift) f += shear_lift_force(slip, grad.dvdx, e, d, state);
@@ -400,7 +406,8 @@ void Simulation::apply_gas_forces() {
         particles_.vy[i] += dt_over_m * f.y;
         if (reaction) {
           const double per_volume = 1.0 / (cell_area * d);
-          add_reaction_density(reaction_x, reaction_y, s.nodes, {f.x * per_volume, f.y * per_volume});
+          subtract_weighted(reaction_x.values().data(), s.u_nodes, f.x * per_volume);
+          subtract_weighted(reaction_y.values().data(), s.v_nodes, f.y * per_volume);
         }
       }
     }

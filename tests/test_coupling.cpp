@@ -44,6 +44,34 @@ TEST(Coupling, WeightsSumToOne) {
   }
 }
 
+TEST(Coupling, StencilsAddressTheNodesOfTheWeights) {
+  // The force loop's flat stencils must name the very nodes and weights of NodeWeights, on
+  // walled and periodic grids alike, including points beyond the grid that fold or wrap.
+  for (const bool periodic : {false, true}) {
+    GasGridSpec g = riser_grid();
+    if (periodic) g.sides[0] = g.sides[1] = GasSide{GasBoundaryKind::periodic};
+    GasSolver gas(g, GasProperties{}, GasSolverSettings{});
+    const GasNodeLattices lattices(g);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> ux(-0.01, g.width_m + 0.01), uy(-0.01, g.height_m + 0.01);
+    for (int k = 0; k < 1000; ++k) {
+      const double x = ux(rng), y = uy(rng);
+      for (const bool on_u : {true, false}) {
+        const NodeLattice& lattice = on_u ? lattices.u : lattices.v;
+        Field2D field = on_u ? gas.u() : gas.v();
+        const NodeWeights w = lattice.weights(x, y);
+        const NodeStencil st = lattice.stencil(lattice.cell(x, y));
+        for (int m = 0; m < 4; ++m) {
+          EXPECT_EQ(st.w[m], w.w[m]);
+          field(w.i[m], w.j[m]) = 1.0 + m;  // mark the node, then find it by the offset
+          EXPECT_EQ(field.values()[st.at[m]], 1.0 + m) << (on_u ? "u" : "v") << " node " << m << " at " << x << ", " << y;
+          field(w.i[m], w.j[m]) = 0.0;
+        }
+      }
+    }
+  }
+}
+
 TEST(Coupling, InterpolationIsExactForALinearField) {
   // u = a + b x + c y on u nodes, v likewise: bilinear interpolation reproduces it away
   // from the folded half-cells at the walls.
