@@ -29,5 +29,5 @@ add_library(riser_engine STATIC
 )
 target_include_directories(riser_engine PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(riser_engine
-  PUBLIC fmt::fmt Eigen3::Eigen Threads::Threads
+  PUBLIC fmt::fmt Eigen3::Eigen Threads::Threads mvec
   PRIVATE riser_options tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ZLIB::ZLIB LAPACK::LAPACK)

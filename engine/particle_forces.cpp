@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <emmintrin.h>
+
 namespace riser {
 
 namespace {
@@ -20,6 +22,34 @@ double particle_reynolds(double eps, double slip_speed, double d, const GasState
 double drag_coefficient(double re) {
   if (re <= 0.0) return 0.0;  // no slip: the force vanishes anyway
   return re < 1000.0 ? 24.0 / re * (1.0 + 0.15 * positive_power(re, 0.687)) : 0.44;
+}
+
+namespace {
+// glibc's vector exp and log of two doubles (libmvec's x86-64 ABI, SSE2 registers; the
+// library picks its SSE4.1 code where the processor has it).
+extern "C" __m128d _ZGVbN2v_exp(__m128d);
+extern "C" __m128d _ZGVbN2v_log(__m128d);
+
+double coefficient_given_power(double re, double re_0687) {
+  if (re <= 0.0) return 0.0;
+  return re < 1000.0 ? 24.0 / re * (1.0 + 0.15 * re_0687) : 0.44;
+}
+}  // namespace
+
+void drag_coefficients(const double* re, double* cd, std::size_t n) {
+  const __m128d one = _mm_set1_pd(1.0), exponent = _mm_set1_pd(0.687), zero = _mm_setzero_pd();
+  std::size_t k = 0;
+  for (; k + 1 < n; k += 2) {
+    const __m128d r = _mm_loadu_pd(re + k);
+    // Not positive: the coefficient is 0 whatever the power, so take the log of 1 there.
+    const __m128d positive = _mm_cmpgt_pd(r, zero);
+    const __m128d safe = _mm_or_pd(_mm_and_pd(positive, r), _mm_andnot_pd(positive, one));
+    alignas(16) double power[2];
+    _mm_store_pd(power, _ZGVbN2v_exp(_mm_mul_pd(exponent, _ZGVbN2v_log(safe))));
+    cd[k] = coefficient_given_power(re[k], power[0]);
+    cd[k + 1] = coefficient_given_power(re[k + 1], power[1]);
+  }
+  if (k < n) cd[k] = drag_coefficient(re[k]);
 }
 
 double voidage_function(double eps) { return positive_power(eps, -2.7); }

@@ -3,6 +3,8 @@
 // Pure functions of the local state; the coupling evaluates them at each particle.
 // Conventions: slip w = u - v (gas velocity at the particle minus particle velocity);
 // omega_r = omega - (1/2) curl u (Eq. 7), a z-component in 2-D.
+#include <cstddef>
+
 #include "engine/vec2.hpp"
 
 namespace riser {
@@ -16,6 +18,12 @@ struct GasState {
 double particle_reynolds(double eps, double slip_speed, double diameter_m, const GasState& gas);
 // Eq. 3 (Rowe and Henwood 1961): 24/Re (1 + 0.15 Re^0.687) below Re = 1000, 0.44 above.
 double drag_coefficient(double re_p);
+// drag_coefficient of n Reynolds numbers at once, for a loop over many particles: the
+// power Re^0.687 two at a time through glibc's vector maths (libmvec, within 4 ulp of
+// exp and log; drag_coefficient's own power is within a few ulp of pow), the rest as
+// drag_coefficient. So each coefficient agrees with drag_coefficient's to a few ulp, not
+// bit for bit.
+void drag_coefficients(const double* re_p, double* drag_coefficient, std::size_t n);
 // Eq. 2: (1/8) pi d^2 C_d rho_g |w| w eps^-2.7 (Richardson-Zaki).
 Vec2 drag_force(Vec2 slip, double eps, double diameter_m, const GasState& gas);
 // The same force in two parts, for a loop over many particles: Eq. 2's voidage function

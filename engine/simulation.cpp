@@ -339,13 +339,13 @@ void Simulation::apply_gas_forces() {
     double voidage = 1.0;
     // In blocks, one pass per part: each particle's force is a long chain of dependent
     // latencies (a square root, a log and an exp, two divisions), and a pass over a block
-    // lets the core overlap the chains of many particles. Each particle's arithmetic is
-    // the same as one at a time, bit for bit.
+    // lets the core overlap the chains of many particles and take the drag coefficients'
+    // powers two at a time (drag_coefficients).
     constexpr std::size_t kBlock = 64;
     struct Slip {
       NodeStencil u_nodes, v_nodes;
       Vec2 w;
-      double speed, eps, voidage, diameter, drag_coefficient;
+      double speed, eps, voidage, diameter;
     };
     std::array<Slip, kBlock> block;
     for (std::size_t b = begin; b < end; b += kBlock) {
@@ -373,11 +373,12 @@ void Simulation::apply_gas_forces() {
         }
         s.voidage = voidage;
       }
-      if (forces.drag)
-        for (std::size_t k = 0; k < n; ++k) {
-          Slip& s = block[k];
-          if (s.speed > 0.0) s.drag_coefficient = drag_coefficient(particle_reynolds(s.eps, s.speed, s.diameter, state));
-        }
+      std::array<double, kBlock> drag_coefficient;
+      if (forces.drag) {
+        std::array<double, kBlock> re;
+        for (std::size_t k = 0; k < n; ++k) re[k] = particle_reynolds(block[k].eps, block[k].speed, block[k].diameter, state);
+        drag_coefficients(re.data(), drag_coefficient.data(), n);
+      }
       for (std::size_t k = 0; k < n; ++k) {
         const std::size_t i = b + k;
         const Slip& s = block[k];
@@ -386,7 +387,7 @@ void Simulation::apply_gas_forces() {
         const double inv_m = 1.0 / particles_.mass[i];  // one division for the stiffness and the update
         Vec2 f;
         if (forces.drag && s.speed > 0.0) {
-          const double k_slip = drag_per_slip_given(s.drag_coefficient, s.speed, s.voidage, d, state);
+          const double k_slip = drag_per_slip_given(drag_coefficient[k], s.speed, s.voidage, d, state);
           f = k_slip * slip;
           // dt / tau of the explicit drag update, tau = m |w| / |F_drag| = m / k (engine/stability.hpp).
           offer_stiffness(dt * k_slip * inv_m, i);

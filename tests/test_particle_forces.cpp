@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "engine/particle_forces.hpp"
 
@@ -31,6 +32,23 @@ TEST(ParticleForces, DragCoefficientBranches) {
   EXPECT_NEAR(drag_coefficient(999.0), 24.0 / 999.0 * (1.0 + 0.15 * std::pow(999.0, 0.687)), 1e-12);
   EXPECT_DOUBLE_EQ(drag_coefficient(1000.0), 0.44);
   EXPECT_DOUBLE_EQ(drag_coefficient(5000.0), 0.44);
+}
+
+TEST(ParticleForces, DragCoefficientsOfABlockAgreeWithTheScalarLaw) {
+  // The force loop's batch (vector exp and log) against drag_coefficient, odd counts too
+  // (the last one alone), zero and negative Re (no slip), both sides of Re = 1000, and
+  // Re from creeping flow to the riser's cluster slips. libmvec's exp and log are within
+  // 4 ulp; the coefficient inherits about 1e-15 relative.
+  std::vector<double> re = {0.0, -1.0, 1e-6, 0.3, 1.0, 7.5, 141.0, 999.0, 999.999, 1000.0, 5000.0};
+  for (double r = 1e-3; r < 2000.0; r *= 1.37) re.push_back(r);
+  for (std::size_t n : {re.size(), re.size() - 1, std::size_t{1}, std::size_t{0}}) {
+    std::vector<double> cd(n, -1.0);
+    drag_coefficients(re.data(), cd.data(), n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double exact = drag_coefficient(re[k]);
+      EXPECT_NEAR(cd[k], exact, 4e-15 * std::abs(exact)) << "Re = " << re[k] << ", n = " << n;
+    }
+  }
 }
 
 TEST(ParticleForces, StokesLimitAndRichardsonZaki) {
