@@ -16,6 +16,8 @@ class Field2D {
   int nx() const { return nx_; }
   int ny() const { return ny_; }
   void fill(double v) { std::fill(data_.begin(), data_.end(), v); }
+  // Row j's interior entries, i in [0, nx), contiguous.
+  const double* row(int j) const { return &data_[offset(0, j)]; }
   // Every entry, ghosts included, row by row (checkpoints).
   const std::vector<double>& values() const { return data_; }
   std::vector<double>& values() { return data_; }

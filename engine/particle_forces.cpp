@@ -9,6 +9,10 @@ namespace riser {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
+// glibc's vector exp and log of two doubles (libmvec's x86-64 ABI, SSE2 registers; the
+// library picks its SSE4.1 code where the processor has it).
+extern "C" __m128d _ZGVbN2v_exp(__m128d);
+extern "C" __m128d _ZGVbN2v_log(__m128d);
 double sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 // x^p for x > 0 as exp(p ln x): a third of glibc's pow here, which rounds correctly where
 // the drag law needs no better than a few ulps (the relative error is about |p ln x| ulps).
@@ -25,10 +29,6 @@ double drag_coefficient(double re) {
 }
 
 namespace {
-// glibc's vector exp and log of two doubles (libmvec's x86-64 ABI, SSE2 registers; the
-// library picks its SSE4.1 code where the processor has it).
-extern "C" __m128d _ZGVbN2v_exp(__m128d);
-extern "C" __m128d _ZGVbN2v_log(__m128d);
 
 double coefficient_given_power(double re, double re_0687) {
   if (re <= 0.0) return 0.0;
@@ -53,6 +53,14 @@ void drag_coefficients(const double* re, double* cd, std::size_t n) {
 }
 
 double voidage_function(double eps) { return positive_power(eps, -2.7); }
+
+void voidage_functions(const double* eps, double* voidage, std::size_t n) {
+  const __m128d exponent = _mm_set1_pd(-2.7);
+  std::size_t k = 0;
+  for (; k + 1 < n; k += 2)
+    _mm_storeu_pd(voidage + k, _ZGVbN2v_exp(_mm_mul_pd(exponent, _ZGVbN2v_log(_mm_loadu_pd(eps + k)))));
+  if (k < n) voidage[k] = voidage_function(eps[k]);
+}
 
 double drag_per_slip_given(double cd, double w, double voidage, double d, const GasState& gas) {
   return 0.125 * kPi * d * d * cd * gas.density_kg_m3 * w * voidage;

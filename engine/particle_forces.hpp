@@ -31,6 +31,9 @@ Vec2 drag_force(Vec2 slip, double eps, double diameter_m, const GasState& gas);
 // (F = k w) at slip speed |w| > 0. drag_force(w, eps, d, gas) is
 // drag_per_slip(|w|, eps, voidage_function(eps), d, gas) w, bit for bit.
 double voidage_function(double eps);
+// voidage_function of n void fractions at once, two at a time through libmvec (as
+// drag_coefficients: within a few ulp of voidage_function, not bit for bit).
+void voidage_functions(const double* eps, double* voidage, std::size_t n);
 double drag_per_slip(double slip_speed, double eps, double voidage, double diameter_m, const GasState& gas);
 // drag_per_slip with its drag coefficient computed beforehand, drag_coefficient(Re_p), bit
 // for bit, so that a loop can compute the coefficients of many particles in one pass.

@@ -15,6 +15,10 @@
 #include "engine/stability.hpp"
 
 namespace riser {
+namespace {
+// Gas rows below which a loop over them stays on one thread.
+constexpr std::size_t kMinParallelRows = 64;
+}  // namespace
 
 double automatic_cell_size(double diameter_m, double area_fraction) {
   // Occupancy per cell is (4/pi) nu (L/d)^2. Larger cells mean fewer crossings but more
@@ -312,6 +316,19 @@ void Simulation::apply_gas_forces() {
   const double* gas_u = gas.u().values().data();
   const double* gas_v = gas.v().values().data();
   const bool reaction = scene_.forces.two_way;
+  if (forces.drag) {
+    // Eq. 2's voidage function of every gas cell, once per step, rows shared among the
+    // threads: particles met in slot order change cells too often for a cache of one.
+    voidage_.resize(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny));
+    pool_->for_each_chunk(
+        static_cast<std::size_t>(ny),
+        [&](std::size_t row_begin, std::size_t row_end) {
+          for (std::size_t j = row_begin; j < row_end; ++j)
+            voidage_functions(eps.row(static_cast<int>(j)), &voidage_[j * static_cast<std::size_t>(nx)],
+                              static_cast<std::size_t>(nx));
+        },
+        kMinParallelRows);
+  }
   // Each particle's force depends on its own state and the gas alone: the loop is shared
   // among the threads, each writing only its own particles and its part's reaction.
   pool_->for_each_fixed_part(particles_.size(), kFixedSumParts, [&](std::size_t part, std::size_t begin,
@@ -333,10 +350,6 @@ void Simulation::apply_gas_forces() {
       reaction_x.fill(0.0);
       reaction_y.fill(0.0);
     }
-    // Slots are kept sorted by cell, so neighbours in the loop mostly share a gas cell and
-    // its voidage function (an exp and a log).
-    int voidage_cell = -1;
-    double voidage = 1.0;
     // In blocks, one pass per part: each particle's force is a long chain of dependent
     // latencies (a square root, a log and an exp, two divisions), and a pass over a block
     // lets the core overlap the chains of many particles and take the drag coefficients'
@@ -365,13 +378,7 @@ void Simulation::apply_gas_forces() {
         s.w = Vec2{interpolate(gas_u, s.u_nodes), interpolate(gas_v, s.v_nodes)} -
               Vec2{particles_.vx[i], particles_.vy[i]};
         s.speed = norm(s.w);
-        if (forces.drag && s.speed > 0.0) {
-          if (const int cell = cj * nx + ci; cell != voidage_cell) {
-            voidage_cell = cell;
-            voidage = voidage_function(s.eps);
-          }
-        }
-        s.voidage = voidage;
+        s.voidage = forces.drag ? voidage_[static_cast<std::size_t>(cj * nx + ci)] : 1.0;
       }
       std::array<double, kBlock> drag_coefficient;
       if (forces.drag) {

@@ -135,6 +135,7 @@ class Simulation {
     std::size_t slot = 0;
   };
   std::array<Stiffest, kFixedSumParts> stiffest_;
+  std::vector<double> voidage_;                    // per gas cell: eps^-2.7, row by row
   std::vector<std::vector<std::size_t>> leaving_;  // per part: slots past an outflow side
   double max_drag_stiffness_ = 0.0;          // the largest seen by this process
   std::unique_ptr<WorkerPool> pool_;

@@ -51,6 +51,22 @@ TEST(ParticleForces, DragCoefficientsOfABlockAgreeWithTheScalarLaw) {
   }
 }
 
+TEST(ParticleForces, VoidageFunctionsOfARowAgreeWithTheScalarOne) {
+  // eps^-2.7 of a gas row two at a time against voidage_function, from packed to clear gas.
+  std::vector<double> eps;
+  for (double e = 0.35; e <= 1.0; e += 0.013) eps.push_back(e);
+  eps.push_back(1.0);
+  for (std::size_t n : {eps.size(), eps.size() - 1, std::size_t{1}}) {
+    std::vector<double> out(n, -1.0);
+    voidage_functions(eps.data(), out.data(), n);
+    for (std::size_t k = 0; k < n; ++k)
+      EXPECT_NEAR(out[k], voidage_function(eps[k]), 4e-15 * voidage_function(eps[k])) << "eps = " << eps[k];
+  }
+  double one = 1.0, v = 0.0;
+  voidage_functions(&one, &v, 1);
+  EXPECT_EQ(v, 1.0);
+}
+
 TEST(ParticleForces, StokesLimitAndRichardsonZaki) {
   // With C_d = 24/Re_p (1 + 0.15 Re_p^0.687) and Re_p proportional to eps,
   // F = 3 pi mu d w eps^-3.7 (1 + 0.15 Re_p^0.687): Stokes drag as the slip vanishes.
