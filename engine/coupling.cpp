@@ -98,22 +98,13 @@ namespace {
 // Rows of the grid below which the void fraction's conversion stays on one thread.
 constexpr std::size_t kMinParallelRows = 64;
 
-// One particle's share of the solid area: up to four cells (a disk no wider than a cell
-// touches at most a 2 x 2 block), or none when it must be done the general way.
-struct AreaShare {
-  std::array<int, 4> column{}, row{};  // the cells, kept as (i, j): no division to find them
-  std::array<double, 4> area{};
-  int count = 0;
-  bool general = false;
-};
-
 // The cells a disk overlaps, [i0, i1] x [j0, j1] (i may leave the grid; j is clamped).
 struct CellSpan {
   int i0, i1, j0, j1;
 };
-CellSpan cells_touched(const GasGridSpec& g, double dx, double dy, double cx, double cy, double r) {
-  return {floor_to_int((cx - r) / dx), floor_to_int((cx + r) / dx), std::max(0, floor_to_int((cy - r) / dy)),
-          std::min(g.ny - 1, floor_to_int((cy + r) / dy))};
+CellSpan cells_touched(const GasGridSpec& g, double inv_dx, double inv_dy, double cx, double cy, double r) {
+  return {floor_to_int((cx - r) * inv_dx), floor_to_int((cx + r) * inv_dx),
+          std::max(0, floor_to_int((cy - r) * inv_dy)), std::min(g.ny - 1, floor_to_int((cy + r) * inv_dy))};
 }
 
 int wrapped_column(const GasGridSpec& g, int i, bool wrap) {
@@ -121,23 +112,21 @@ int wrapped_column(const GasGridSpec& g, int i, bool wrap) {
   return i >= 0 && i < g.nx ? i : -1;
 }
 
-AreaShare area_share(const GasGridSpec& g, double dx, double dy, bool wrap, double cx, double cy, double r) {
-  AreaShare share;
-  const CellSpan c = cells_touched(g, dx, dy, cx, cy, r);
-  if (c.i0 == c.i1 && c.j0 == c.j1 && c.i0 >= 0 && c.i0 < g.nx && cy - r >= c.j0 * dy && cy + r < (c.j0 + 1) * dy) {
-    // Inside one cell: the whole disk, without the closed-form overlap.
-    share.column[0] = c.i0;
-    share.row[0] = c.j0;
-    share.area[0] = std::numbers::pi * r * r;
-    share.count = 1;
-    return share;
+// Adds one disk's solid area to the cells it overlaps. A disk no wider than a cell touches
+// at most a 2 x 2 block: inside one cell it adds pi r^2, across one grid line its circular
+// segment and the rest (one asin); across a corner, and for wider disks, the closed-form
+// disk-rectangle overlap of each cell.
+void add_solid_area(Field2D& solid, const GasGridSpec& g, double dx, double dy, double inv_dx, double inv_dy,
+                    bool wrap, double cx, double cy, double r) {
+  const CellSpan c = cells_touched(g, inv_dx, inv_dy, cx, cy, r);
+  // Within one row of cells: the clamped rows must not hide a part below or above the grid.
+  const bool one_row = c.j0 == c.j1 && cy - r >= c.j0 * dy && cy + r < (c.j0 + 1) * dy;
+  if (one_row && c.i0 == c.i1 && c.i0 >= 0 && c.i0 < g.nx) {
+    solid(c.i0, c.j0) += std::numbers::pi * r * r;
+    return;
   }
-  // Across one grid line, within one row or one column: the segment on one side and the
-  // rest of the disk on the other.
-  const bool across_column_line =
-      c.i1 == c.i0 + 1 && c.j0 == c.j1 && cy - r >= c.j0 * dy && cy + r < (c.j0 + 1) * dy;
-  const bool across_row_line =
-      c.i0 == c.i1 && c.j1 == c.j0 + 1 && cy - r >= c.j0 * dy && cy + r < (c.j1 + 1) * dy;
+  const bool across_column_line = one_row && c.i1 == c.i0 + 1;
+  const bool across_row_line = c.i0 == c.i1 && c.j1 == c.j0 + 1 && cy - r >= c.j0 * dy && cy + r < (c.j1 + 1) * dy;
   if (across_column_line || across_row_line) {
     const double whole = std::numbers::pi * r * r;
     const double first =
@@ -145,37 +134,23 @@ AreaShare area_share(const GasGridSpec& g, double dx, double dy, bool wrap, doub
     const int columns[2] = {wrapped_column(g, c.i0, wrap), wrapped_column(g, c.i1, wrap)};
     const int rows[2] = {c.j0, c.j1};
     const double areas[2] = {first, whole - first};
-    for (int k = 0; k < 2; ++k) {
-      if (columns[k] < 0) continue;  // beyond a side without a wrap
-      share.column[share.count] = columns[k];
-      share.row[share.count] = rows[k];
-      share.area[share.count] = areas[k];
-      ++share.count;
-    }
-    return share;
-  }
-  if (c.i1 - c.i0 > 1 || c.j1 - c.j0 > 1) {
-    share.general = true;
-    return share;
+    for (int k = 0; k < 2; ++k)
+      if (columns[k] >= 0) solid(columns[k], rows[k]) += areas[k];  // none beyond a side without a wrap
+    return;
   }
   for (int i = c.i0; i <= c.i1; ++i) {
     const int ic = wrapped_column(g, i, wrap);
     if (ic < 0) continue;
-    for (int j = c.j0; j <= c.j1; ++j) {
-      share.column[share.count] = ic;
-      share.row[share.count] = j;
-      share.area[share.count] = disk_rectangle_overlap(cx, cy, r, i * dx, j * dy, (i + 1) * dx, (j + 1) * dy);
-      ++share.count;
-    }
+    for (int j = c.j0; j <= c.j1; ++j)
+      solid(ic, j) += disk_rectangle_overlap(cx, cy, r, i * dx, j * dy, (i + 1) * dx, (j + 1) * dy);
   }
-  return share;
 }
 
 }  // namespace
 
 void compute_void_fraction(const ParticleArrays& p, PorosityModel model, GasSolver& gas, WorkerPool* pool) {
   const GasGridSpec& g = gas.grid();
-  const double dx = gas.dx(), dy = gas.dy(), cell = dx * dy;
+  const double dx = gas.dx(), dy = gas.dy(), cell = dx * dy, inv_dx = 1.0 / dx, inv_dy = 1.0 / dy;
   const bool wrap = periodic_x(g);
   // The solid area summed per fixed part of the particles, each by the thread that computes
   // its shares (the closed-form areas are the cost), then the parts added cell by cell in
@@ -188,21 +163,8 @@ void compute_void_fraction(const ParticleArrays& p, PorosityModel model, GasSolv
     Field2D& solid = solid_parts[part];
     if (solid.nx() != g.nx || solid.ny() != g.ny) solid = Field2D(g.nx, g.ny);
     solid.fill(0.0);
-    for (std::size_t n = begin; n < end; ++n) {
-      const double r = p.radius[n], cx = p.x[n], cy = p.y[n];
-      const AreaShare s = area_share(g, dx, dy, wrap, cx, cy, r);
-      if (!s.general) {
-        for (int k = 0; k < s.count; ++k) solid(s.column[k], s.row[k]) += s.area[k];
-        continue;
-      }
-      const CellSpan c = cells_touched(g, dx, dy, cx, cy, r);
-      for (int i = c.i0; i <= c.i1; ++i) {
-        const int ic = wrapped_column(g, i, wrap);
-        if (ic < 0) continue;
-        for (int j = c.j0; j <= c.j1; ++j)
-          solid(ic, j) += disk_rectangle_overlap(cx, cy, r, i * dx, j * dy, (i + 1) * dx, (j + 1) * dy);
-      }
-    }
+    for (std::size_t n = begin; n < end; ++n)
+      add_solid_area(solid, g, dx, dy, inv_dx, inv_dy, wrap, p.x[n], p.y[n], p.radius[n]);
   };
   if (pool) {
     pool->for_each_fixed_part(p.size(), kFixedSumParts, sum_part);
