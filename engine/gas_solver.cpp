@@ -52,9 +52,31 @@ double upwind_face_value_selected(double flux, double m2, double m1, double p1, 
 #endif
 }
 
-namespace {
-
-}  // namespace
+FacePair upwind_face_values_selected(FacePair flux, FacePair m2, FacePair m1, FacePair p1, FacePair p2,
+                                     ConvectionScheme scheme) {
+#if defined(__SSE2__)
+  auto pack = [](FacePair v) { return _mm_set_pd(v.second, v.first); };
+  auto unpack = [](__m128d v) {
+    alignas(16) double lanes[2];
+    _mm_store_pd(lanes, v);
+    return FacePair{lanes[0], lanes[1]};
+  };
+  const __m128d zero = _mm_setzero_pd();
+  const __m128d up = _mm_cmpge_pd(pack(flux), zero);
+  auto select = [](__m128d mask, __m128d a, __m128d b) { return _mm_or_pd(_mm_and_pd(mask, a), _mm_andnot_pd(mask, b)); };
+  const __m128d vm1 = pack(m1), vp1 = pack(p1);
+  const __m128d far = select(up, pack(m2), pack(p2)), near = select(up, vm1, vp1), down = select(up, vp1, vm1);
+  if (scheme == ConvectionScheme::upwind) return unpack(near);
+  const __m128d a = _mm_sub_pd(near, far), b = _mm_sub_pd(down, near);
+  const __m128d ab = _mm_mul_pd(a, b);
+  const __m128d limited = _mm_add_pd(near, _mm_div_pd(ab, _mm_add_pd(a, b)));
+  const __m128d smooth = _mm_cmpgt_pd(ab, zero);
+  return unpack(select(smooth, limited, near));
+#else
+  return {upwind_face_value_selected(flux.first, m2.first, m1.first, p1.first, p2.first, scheme),
+          upwind_face_value_selected(flux.second, m2.second, m1.second, p1.second, p2.second, scheme)};
+#endif
+}
 
 GasSolver::~GasSolver() = default;
 GasSolver::GasSolver(GasSolver&&) noexcept = default;
@@ -278,8 +300,9 @@ void GasSolver::predict_momentum(double dt, Vec2 g, Field2D& us, Field2D& vs) {
   const Field2D &er = er_cell_, &er_corner = er_corner_;
   const Field2D &eps_sxx = eps_sxx_, &eps_syy = eps_syy_, &eps_sxy = eps_sxy_;
   // The transported value across a face, upwind of the mass flux, with its far neighbour.
-  auto pick = [&](double flux, double m2, double m1, double p1, double p2) {
-    return upwind_face_value_selected(flux, m2, m1, p1, p2, scheme);
+  // Two faces' values at once (the east and west faces, or the north and south).
+  auto pick = [&](FacePair flux, FacePair m2, FacePair m1, FacePair p1, FacePair p2) {
+    return upwind_face_values_selected(flux, m2, m1, p1, p2, scheme);
   };
 
   // u faces: unknown where the side is not a prescribed-velocity boundary.
@@ -294,12 +317,10 @@ void GasSolver::predict_momentum(double dt, Vec2 g, Field2D& us, Field2D& vs) {
         const double fw = er(i - 1, j) * 0.5 * (u(i - 1, j) + u(i, j));
         const double fn = er_corner(i, j + 1) * 0.5 * (v(i - 1, j + 1) + v(i, j + 1));
         const double fs = er_corner(i, j) * 0.5 * (v(i - 1, j) + v(i, j));
-        const double ue =
-            pick(fe, u(i - 1, j), u(i, j), u(i + 1, j), u(std::min(i + 2, nx + 1), j));
-        const double uw = pick(fw, u(std::max(i - 2, -1), j), u(i - 1, j), u(i, j), u(i + 1, j));
-        const double un =
-            pick(fn, u(i, std::max(j - 1, -1)), u(i, j), u(i, j + 1), u(i, std::min(j + 2, ny)));
-        const double us_ = pick(fs, u(i, std::max(j - 2, -1)), u(i, j - 1), u(i, j), u(i, j + 1));
+        const auto [ue, uw] = pick({fe, fw}, {u(i - 1, j), u(std::max(i - 2, -1), j)}, {u(i, j), u(i - 1, j)},
+                                   {u(i + 1, j), u(i, j)}, {u(std::min(i + 2, nx + 1), j), u(i + 1, j)});
+        const auto [un, us_] = pick({fn, fs}, {u(i, std::max(j - 1, -1)), u(i, std::max(j - 2, -1))},
+                                    {u(i, j), u(i, j - 1)}, {u(i, j + 1), u(i, j)}, {u(i, std::min(j + 2, ny)), u(i, j + 1)});
         const double conv = (fe * ue - fw * uw) * inv_dx + (fn * un - fs * us_) * inv_dy;
         const double visc = (eps_sxx(i, j) - eps_sxx(i - 1, j)) * inv_dx + (eps_sxy(i, j + 1) - eps_sxy(i, j)) * inv_dy;
         const double eps_f = 0.5 * (eps_next_(i - 1, j) + eps_next_(i, j));
@@ -325,12 +346,10 @@ void GasSolver::predict_momentum(double dt, Vec2 g, Field2D& us, Field2D& vs) {
         const double fs = er(i, j - 1) * 0.5 * (v(i, j - 1) + v(i, j));
         const double fe = er_corner(i + 1, j) * 0.5 * (u(i + 1, j - 1) + u(i + 1, j));
         const double fw = er_corner(i, j) * 0.5 * (u(i, j - 1) + u(i, j));
-        const double vn =
-            pick(fn, v(i, j - 1), v(i, j), v(i, j + 1), v(i, std::min(j + 2, ny + 1)));
-        const double vs_ = pick(fs, v(i, std::max(j - 2, -1)), v(i, j - 1), v(i, j), v(i, j + 1));
-        const double ve =
-            pick(fe, v(std::max(i - 1, -1), j), v(i, j), v(i + 1, j), v(std::min(i + 2, nx), j));
-        const double vw = pick(fw, v(std::max(i - 2, -1), j), v(i - 1, j), v(i, j), v(i + 1, j));
+        const auto [vn, vs_] = pick({fn, fs}, {v(i, j - 1), v(i, std::max(j - 2, -1))}, {v(i, j), v(i, j - 1)},
+                                    {v(i, j + 1), v(i, j)}, {v(i, std::min(j + 2, ny + 1)), v(i, j + 1)});
+        const auto [ve, vw] = pick({fe, fw}, {v(std::max(i - 1, -1), j), v(std::max(i - 2, -1), j)},
+                                   {v(i, j), v(i - 1, j)}, {v(i + 1, j), v(i, j)}, {v(std::min(i + 2, nx), j), v(i + 1, j)});
         const double conv = (fe * ve - fw * vw) * inv_dx + (fn * vn - fs * vs_) * inv_dy;
         const double visc = (eps_sxy(i + 1, j) - eps_sxy(i, j)) / dx_ + (eps_syy(i, j) - eps_syy(i, j - 1)) * inv_dy;
         const double eps_f = 0.5 * (eps_next_(i, j - 1) + eps_next_(i, j));

@@ -63,6 +63,14 @@ enum class ConvectionScheme { upwind, van_leer };
 // predictor's time otherwise; the same arithmetic, so the same value bit for bit.
 double upwind_face_value(double flux, double m2, double m1, double p1, double p2, ConvectionScheme scheme);
 double upwind_face_value_selected(double flux, double m2, double m1, double p1, double p2, ConvectionScheme scheme);
+// Two faces at once, one in each lane of an SSE2 register: upwind_face_value_selected of
+// each, bit for bit (the same operations lane by lane), at the cost of about one (a face's
+// division, most of its cost, shares the instruction).
+struct FacePair {
+  double first, second;
+};
+FacePair upwind_face_values_selected(FacePair flux, FacePair m2, FacePair m1, FacePair p1, FacePair p2,
+                                     ConvectionScheme scheme);
 
 struct GasSolverSettings {
   double tolerance = 1e-4;  // relative residual the pressure-correction solve must reach (docs/performance.md)

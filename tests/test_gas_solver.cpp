@@ -202,6 +202,11 @@ TEST(GasSolver, SelectedUpwindValueEqualsTheBranchingOneBitForBit) {
       const double selected = upwind_face_value_selected(flux, m2, m1, p1, p2, scheme);
       ASSERT_EQ(std::bit_cast<std::uint64_t>(selected), std::bit_cast<std::uint64_t>(branching))
           << "flux " << flux << ", values " << m2 << " " << m1 << " | " << p1 << " " << p2;
+      // In either lane of a pair, next to another face's values (the mirrored one).
+      const FacePair pair = upwind_face_values_selected({flux, -flux}, {m2, p2}, {m1, p1}, {p1, m1}, {p2, m2}, scheme);
+      const double mirrored = upwind_face_value_selected(-flux, p2, p1, m1, m2, scheme);
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(pair.first), std::bit_cast<std::uint64_t>(branching));
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(pair.second), std::bit_cast<std::uint64_t>(mirrored));
       if (scheme == ConvectionScheme::van_leer && branching != (flux >= 0.0 ? m1 : p1)) ++limited;
     }
   }
