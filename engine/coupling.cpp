@@ -1,8 +1,8 @@
 #include "engine/coupling.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <numbers>
 #include <vector>
 
@@ -95,9 +95,6 @@ void add_reaction(GasSolver& gas, double x, double y, Vec2 f, double depth) {
 
 namespace {
 
-// Rows of the grid below which the void fraction's conversion stays on one thread.
-constexpr std::size_t kMinParallelRows = 64;
-
 // The cells a disk overlaps, [i0, i1] x [j0, j1] (i may leave the grid; j is clamped).
 struct CellSpan {
   int i0, i1, j0, j1;
@@ -184,7 +181,7 @@ void compute_void_fraction(const ParticleArrays& p, PorosityModel model, GasSolv
       }
   };
   const auto rows = static_cast<std::size_t>(g.ny);
-  if (pool) pool->for_each_chunk(rows, convert, kMinParallelRows);
+  if (pool) pool->for_each_chunk(rows, convert, GasSolver::kMinParallelRows);
   else convert(0, rows);
 }
 

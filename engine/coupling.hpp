@@ -27,9 +27,7 @@ struct NodeWeights {
   std::array<double, 4> w{};
 };
 
-// A lattice of nodes at (x0 + a hx, y0 + b hy), a in [a_lo, a_hi], b in [b_lo, b_hi],
-// wrapped with period wrap_a (wrap_b) where the axis is periodic (0: not).
-// The same four nodes as offsets into the values of a field on the lattice
+// The four nodes of NodeWeights as offsets into the values of a field on the lattice
 // (Field2D::values(), row by row with its ghosts), for loops over many particles that
 // would otherwise repeat Field2D's index arithmetic at every node.
 struct NodeStencil {
@@ -48,6 +46,8 @@ inline void subtract_weighted(double* field, const NodeStencil& s, double value)
   for (int k = 0; k < 4; ++k) field[s.at[k]] -= s.w[k] * value;
 }
 
+// A lattice of nodes at (x0 + a hx, y0 + b hy), a in [a_lo, a_hi], b in [b_lo, b_hi],
+// wrapped with period wrap_a (wrap_b) where the axis is periodic (0: not).
 struct NodeLattice {
   double x0, y0, inv_hx, inv_hy;
   int a_lo, a_hi, b_lo, b_hi, wrap_a, wrap_b;
@@ -57,6 +57,8 @@ struct NodeLattice {
   struct Cell {
     int a, b, a0, a1, b0, b1;
     double fs, ft;
+    // The bilinear weights of the corners (a0, b0), (a1, b0), (a0, b1), (a1, b1).
+    std::array<double, 4> weights() const { return {(1 - fs) * (1 - ft), fs * (1 - ft), (1 - fs) * ft, fs * ft}; }
   };
   Cell cell(double x, double y) const;
   NodeWeights weights(double x, double y) const;
@@ -88,7 +90,7 @@ inline NodeWeights NodeLattice::weights(double x, double y) const {
   NodeWeights nw;
   nw.i = {c.a0, c.a1, c.a0, c.a1};
   nw.j = {c.b0, c.b0, c.b1, c.b1};
-  nw.w = {(1 - c.fs) * (1 - c.ft), c.fs * (1 - c.ft), (1 - c.fs) * c.ft, c.fs * c.ft};
+  nw.w = c.weights();
   return nw;
 }
 
@@ -99,7 +101,7 @@ inline NodeStencil NodeLattice::stencil(const Cell& c) const {
   const auto a0 = static_cast<std::uint32_t>(c.a0), a1 = static_cast<std::uint32_t>(c.a1);
   NodeStencil st;
   st.at = {row0 + a0, row0 + a1, row1 + a0, row1 + a1};
-  st.w = {(1 - c.fs) * (1 - c.ft), c.fs * (1 - c.ft), (1 - c.fs) * c.ft, c.fs * c.ft};
+  st.w = c.weights();
   return st;
 }
 

@@ -140,6 +140,10 @@ class GasSolver {
   // The largest dt for which the explicit convection and diffusion are stable.
   double stable_dt() const;
 
+  // Grid rows below which a loop over them (here and in the coupling) stays on one thread:
+  // handing fewer over costs more than they do.
+  static constexpr std::size_t kMinParallelRows = 64;
+
  private:
   void apply_velocity_boundaries(Field2D& u, Field2D& v) const;
   void apply_scalar_boundaries(Field2D& f, bool pressure) const;
@@ -158,7 +162,6 @@ class GasSolver {
         [&](std::size_t begin, std::size_t end) { f(static_cast<int>(begin), static_cast<int>(end)); },
         kMinParallelRows);
   }
-  static constexpr std::size_t kMinParallelRows = 64;
   bool periodic_x() const { return grid_.sides[0].kind == GasBoundaryKind::periodic; }
   bool periodic_y() const { return grid_.sides[2].kind == GasBoundaryKind::periodic; }
 

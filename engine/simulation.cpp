@@ -15,10 +15,6 @@
 #include "engine/stability.hpp"
 
 namespace riser {
-namespace {
-// Gas rows below which a loop over them stays on one thread.
-constexpr std::size_t kMinParallelRows = 64;
-}  // namespace
 
 double automatic_cell_size(double diameter_m, double area_fraction) {
   // Occupancy per cell is (4/pi) nu (L/d)^2. Larger cells mean fewer crossings but more
@@ -327,7 +323,7 @@ void Simulation::apply_gas_forces() {
             voidage_functions(eps.row(static_cast<int>(j)), &voidage_[j * static_cast<std::size_t>(nx)],
                               static_cast<std::size_t>(nx));
         },
-        kMinParallelRows);
+        GasSolver::kMinParallelRows);
   }
   // Each particle's force depends on its own state and the gas alone: the loop is shared
   // among the threads, each writing only its own particles and its part's reaction.

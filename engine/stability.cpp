@@ -13,10 +13,6 @@
 #include "engine/worker_pool.hpp"
 
 namespace riser {
-namespace {
-// Grid rows below which the gas's scan stays on one thread.
-constexpr std::size_t kMinParallelRows = 64;
-}  // namespace
 
 std::optional<DtLimit> gas_dt_limit(const Scene& s) {
   if (!s.gas.enabled) return std::nullopt;
@@ -124,7 +120,7 @@ std::optional<std::string> find_instability(const Simulation& sim, WorkerPool* p
   if (const GasSolver* gas = sim.gas()) {
     const int nx = gas->grid().nx, ny = gas->grid().ny;
     const bool gas_sound =
-        sound_everywhere(pool, static_cast<std::size_t>(ny), kMinParallelRows, [&](std::size_t b, std::size_t e) {
+        sound_everywhere(pool, static_cast<std::size_t>(ny), GasSolver::kMinParallelRows, [&](std::size_t b, std::size_t e) {
           bool sound = true;
           for (int j = static_cast<int>(b); j < static_cast<int>(e); ++j)
             for (int i = 0; i < nx; ++i)
