@@ -79,13 +79,12 @@ GasGradients gas_gradients(const GasSolver& gas, double x, double y) {
 void add_reaction(GasSolver& gas, const GasNodeWeights& w, Vec2 f, double depth) {
   // Force per unit volume once, not once per node: a division each costs more than the rest.
   const double volume = gas.dx() * gas.dy() * depth;
-  add_reaction_density(gas.source_x(), gas.source_y(), w, {f.x / volume, f.y / volume});
-}
-
-void add_reaction_density(Field2D& source_x, Field2D& source_y, const GasNodeWeights& w, Vec2 s) {
+  const double sx = f.x / volume, sy = f.y / volume;
+  Field2D& source_x = gas.source_x();
+  Field2D& source_y = gas.source_y();
   for (int k = 0; k < 4; ++k) {
-    source_x(w.u.i[k], w.u.j[k]) -= w.u.w[k] * s.x;
-    source_y(w.v.i[k], w.v.j[k]) -= w.v.w[k] * s.y;
+    source_x(w.u.i[k], w.u.j[k]) -= w.u.w[k] * sx;
+    source_y(w.v.i[k], w.v.j[k]) -= w.v.w[k] * sy;
   }
 }
 

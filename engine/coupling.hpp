@@ -144,9 +144,6 @@ GasGradients gas_gradients(const GasSolver& gas, const GasNodeWeights& w);
 // momentum source: -F w / (dx dy D) on each node, D the slab depth (MODEL.md 1).
 void add_reaction(GasSolver& gas, double x, double y, Vec2 force_n, double slab_depth_m);
 void add_reaction(GasSolver& gas, const GasNodeWeights& w, Vec2 force_n, double slab_depth_m);
-// The same with the force per unit volume given, F / (dx dy D), into any pair of fields
-// shaped as the gas's sources: -w F / (dx dy D) on each node, bit for bit add_reaction's.
-void add_reaction_density(Field2D& source_x, Field2D& source_y, const GasNodeWeights& w, Vec2 force_per_volume);
 
 // Fills the void fraction at the new time level from the particles (exact disk-cell areas,
 // then the porosity model). Parts of particles outside the grid are ignored. A disk inside
