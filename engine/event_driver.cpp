@@ -142,8 +142,18 @@ void EventDriver::rebuild(double horizon, bool prune) {
   pred_.resize(n);
   if (prune) speed_.resize(n);
   cell_of_.resize(n);
-  // Pairs tested once start from each particle's walls and crossing, taken here.
+  // A pruned step crosses no cells. Its events are the few collisions (the riser's steps
+  // crossed sixty times as many cells as they had collisions), and with the velocities
+  // changed from outside at every step, the rebuild's lists hold only until the step
+  // ends. So every particle stays on the list of the cell it is in now, and a search
+  // reaches as far as anyone can move before the horizon: a particle of cell c has gone
+  // at most cell_speed_[c] times the time since the rebuild (raised when a collision
+  // speeds one up), from inside c. Pairs tested once start from each particle's walls,
+  // taken here.
   const bool pairs_once = prune && pairs_once_;
+  fixed_cells_ = pairs_once;
+  horizon_ = horizon;
+  rebuilt_at_ = now_;
   for_each_particle([this, prune, pairs_once](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       if (prune) speed_[i] = std::sqrt(p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i]);
@@ -159,10 +169,11 @@ void EventDriver::rebuild(double horizon, bool prune) {
       q.last_collision_s = p_.last_collision_s[i];
       if (pairs_once) {
         q.event_time = kNever;
+        q.cross_time = kNever;
         q.partner = kNoPartner;
         q.partner_count = 0;
+        q.cross_dir = 0;
         predict_wall(static_cast<int>(i), f_[i].x, f_[i].y);
-        predict_crossing(static_cast<int>(i));
       }
     }
   });
@@ -221,6 +232,10 @@ void EventDriver::predict_pairs_once(double horizon) {
       q.partner = partner;
     }
   };
+  const double time = std::max(horizon - now_, 0.0);
+  const double w = grid_.cell_width(), h = grid_.cell_height();
+  const double slack = 1e-9 * (w + h);  // the round-off of the cell assignment
+  const double far = std::min(w, h) - slack;  // the least gap to a cell beyond the block
   auto pairs = [&](std::size_t part, std::size_t begin, std::size_t end) {
     std::vector<PairOffer>& foreign = foreign_offers_[part];
     const Flight* f = f_.data();
@@ -245,6 +260,16 @@ void EventDriver::predict_pairs_once(double horizon) {
       for (int c = 0; c < count; ++c)
         for (int j = head_[cells[c].cell]; j >= 0; j = f[j].next)
           test(j, qi.x + cells[c].shift_x, qi.y + cells[c].shift_y);
+      // Beyond the 3 x 3 block (a cell or more away) only when this particle is fast
+      // enough to get there: it tests those pairs itself, since the partner may not be.
+      const double near = qi.r + largest_radius_ + speed_[i] * time + slack;
+      if (near + fastest_ * time < far) continue;
+      for_each_cell_within(qi.x, qi.y, near + fastest_ * time,
+                           [&](int cell, double sx, double sy, double gap, int column, int row) {
+                             if (std::abs(column - qi.ix) < 2 && std::abs(row - qi.iy) < 2) return;
+                             if (gap > near + cell_speed_[cell] * time) return;
+                             for (int j = head_[cell]; j >= 0; j = f[j].next) test(j, qi.x + sx, qi.y + sy);
+                           });
     }
   };
   if (pool_)
@@ -290,24 +315,27 @@ void EventDriver::link_cells(bool prune) {
       pool_ && f_.size() >= WorkerPool::kMinParallel ? static_cast<std::size_t>(pool_->threads()) : 1;
   cell_split_.assign(parts + 1, cells);
   part_radius_.assign(parts, 0.0);
+  part_speed_.assign(parts, 0.0);
   cell_split_[0] = 0;
   for (std::size_t k = 1; k < parts; ++k)
     cell_split_[k] = std::max(cell_split_[k - 1], cell_of_[f_.size() * k / parts]);
   auto link = [this, n, prune](std::size_t part) {
     const int first = cell_split_[part], last = cell_split_[part + 1];
     std::fill(head_.begin() + first, head_.begin() + last, -1);
-    double radius = 0.0;
+    double radius = 0.0, fastest = 0.0;
     for (int i = n - 1; i >= 0; --i) {
       const int cell = cell_of_[i];
       if (cell < first || cell >= last) continue;
       if (prune) {
         cell_speed_[cell] = head_[cell] < 0 ? speed_[i] : std::max(cell_speed_[cell], speed_[i]);
         radius = std::max(radius, f_[i].r);
+        fastest = std::max(fastest, speed_[i]);
       }
       f_[i].next = head_[cell];
       head_[cell] = i;
     }
     part_radius_[part] = radius;
+    part_speed_[part] = fastest;
   };
   if (parts > 1) {
     pool_->for_each_chunk(
@@ -315,7 +343,10 @@ void EventDriver::link_cells(bool prune) {
   } else {
     link(0);
   }
-  if (prune) largest_radius_ = *std::max_element(part_radius_.begin(), part_radius_.end());
+  if (prune) {
+    largest_radius_ = *std::max_element(part_radius_.begin(), part_radius_.end());
+    fastest_ = *std::max_element(part_speed_.begin(), part_speed_.end());
+  }
 }
 
 void EventDriver::consider(int i, int partner, double time) {
@@ -406,6 +437,10 @@ int EventDriver::reachable_block(const Flight& q, double speed, double horizon, 
 }
 
 void EventDriver::predict(int i) {
+  if (fixed_cells_) {
+    predict_within_step(i);
+    return;
+  }
   const Flight& q = f_[i];
   const double dt = now_ - q.t;
   const double xi = q.x + q.vx * dt;
@@ -413,6 +448,74 @@ void EventDriver::predict(int i) {
   double best = kNever;
   int partner = kNoPartner;
   scan_block(i, xi, yi, best, partner);
+  Prediction& pr = pred_[i];
+  pr.event_time = best;
+  pr.partner = partner;
+  pr.partner_count = partner >= 0 ? f_[partner].count : 0;
+  predict_wall(i, xi, yi);
+  schedule(i);
+}
+
+template <class Visit>
+void EventDriver::for_each_cell_within(double x, double y, double reach, Visit&& visit) const {
+  if (!std::isfinite(x) || !std::isfinite(y)) return;  // a broken state: the step's checks report it
+  // No reach beyond the domain's size matters (and a huge one must not overflow the index).
+  reach = std::min(std::max(reach, 0.0), 2.0 * (width_ + height_));
+  const double w = grid_.cell_width(), h = grid_.cell_height();
+  const int nx = grid_.nx(), ny = grid_.ny();
+  // One axis: the cells' range, and for each its index, the image shift that brings the
+  // point next to it, and the gap; border cells of a non-periodic axis extend without end.
+  struct Span {
+    int first, last;
+  };
+  auto span = [reach](double s, double side, int count, bool periodic) {
+    Span r{floor_to_int((s - reach) / side), floor_to_int((s + reach) / side)};
+    if (!periodic) r = {std::clamp(r.first, 0, count - 1), std::clamp(r.last, 0, count - 1)};
+    return r;
+  };
+  auto place = [](int virtual_index, int count, double side, double period, double s, bool periodic,
+                  const std::vector<double>& edges, int& index, double& shift, double& gap) {
+    const int wraps = periodic ? floor_to_int(static_cast<double>(virtual_index) / count) : 0;
+    index = virtual_index - wraps * count;
+    shift = -wraps * period;
+    const double lo = periodic ? index * side : edges[2 * index];
+    const double hi = periodic ? (index + 1) * side : edges[2 * index + 1];
+    const double p = s + shift;
+    gap = std::max({lo - p, p - hi, 0.0});
+  };
+  const Span cols = span(x, w, nx, periodic_x_), rows = span(y, h, ny, periodic_y_);
+  for (int vr = rows.first; vr <= rows.last; ++vr) {
+    int row;
+    double shift_y, gap_y;
+    place(vr, ny, h, height_, y, periodic_y_, row_edge_, row, shift_y, gap_y);
+    for (int vc = cols.first; vc <= cols.last; ++vc) {
+      int column;
+      double shift_x, gap_x;
+      place(vc, nx, w, width_, x, periodic_x_, column_edge_, column, shift_x, gap_x);
+      const int cell = grid_.index(column, row);
+      if (head_[cell] >= 0) visit(cell, shift_x, shift_y, std::max(gap_x, gap_y), vc, vr);
+    }
+  }
+}
+
+void EventDriver::predict_within_step(int i) {
+  // i goes straight from here until the step ends, a particle of cell c has gone at most
+  // cell_speed_[c] times the time since the rebuild from inside c and goes on no faster
+  // (rebuild), so a partner's cell lies within their contact distance plus both ways.
+  const Flight& q = f_[i];
+  const double dt = now_ - q.t;
+  const double xi = q.x + q.vx * dt;
+  const double yi = q.y + q.vy * dt;
+  const double ahead = std::max(horizon_ - now_, 0.0), since = std::max(horizon_ - rebuilt_at_, 0.0);
+  const double slack = 1e-9 * (grid_.cell_width() + grid_.cell_height());
+  const double near = q.r + largest_radius_ + std::sqrt(q.vx * q.vx + q.vy * q.vy) * ahead + slack;
+  double best = kNever;
+  int partner = kNoPartner;
+  for_each_cell_within(xi, yi, near + fastest_ * since, [&](int cell, double sx, double sy, double gap, int, int) {
+    if (gap > near + cell_speed_[cell] * since) return;
+    const CellRef ref{cell, sx, sy};
+    scan_cells(i, &ref, 1, xi, yi, best, partner);
+  });
   Prediction& pr = pred_[i];
   pr.event_time = best;
   pr.partner = partner;
@@ -633,8 +736,13 @@ void EventDriver::collide_pair(int a, int b) {
   ++fb.count;
   ca.last_collision_s = cb.last_collision_s = now_;
   ++counters_.collisions_pp;
-  predict_crossing(a);
-  predict_crossing(b);
+  if (fixed_cells_) {
+    note_speed(a);
+    note_speed(b);
+  } else {
+    predict_crossing(a);
+    predict_crossing(b);
+  }
 }
 
 void EventDriver::collide_with_wall(int a, int wall) {
@@ -666,15 +774,23 @@ void EventDriver::collide_with_wall(int a, int wall) {
   ++fa.count;
   ca.last_collision_s = now_;
   ++counters_.collisions_pw;
-  predict_crossing(a);
+  if (fixed_cells_) {
+    note_speed(a);
+  } else {
+    predict_crossing(a);
+  }
 }
 
 void EventDriver::synchronize(double t) {
-  // Each particle on its own: the threads share the loop.
-  auto body = [this, t](std::size_t begin, std::size_t end) {
+  // Each particle on its own: the threads share the loop. A step that crossed no cells
+  // brings those that left through a periodic side back here, as a crossing would have.
+  const bool fold_x = fixed_cells_ && periodic_x_, fold_y = fixed_cells_ && periodic_y_;
+  auto body = [this, t, fold_x, fold_y](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
       const int i = static_cast<int>(k);
       bring_to(i, t);
+      if (fold_x) f_[i].x -= width_ * std::floor(f_[i].x / width_);
+      if (fold_y) f_[i].y -= height_ * std::floor(f_[i].y / height_);
       p_.x[i] = f_[i].x;
       p_.y[i] = f_[i].y;
       p_.vx[i] = f_[i].vx;
@@ -728,6 +844,7 @@ void EventDriver::restore(ByteReader& r) {
   needs_rebuild_ = rebuild_flag != 0;
   velocities_changed_ = rebuild_flag == 2;
   pruned_ = false;
+  fixed_cells_ = false;
   if (needs_rebuild_) return;
   f_ = r.get_vector<Flight>("the flight records");
   head_ = r.get_vector<int>("the neighbour-cell lists");

@@ -9,6 +9,7 @@
 // counter and is recomputed when popped if the partner has collided since (DynamO). The
 // future-event list is a calendar queue, so the cost per event does not grow with N.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -107,6 +108,22 @@ class EventDriver {
   // reach within it are not searched, and the next advance rebuilds.
   void rebuild(double horizon, bool prune);
   void predict(int i);                 // full prediction for i at now_
+  // predict() in a step whose particles stay on the rebuild's cell lists (fixed_cells_):
+  // every cell from which a particle can reach i before the step ends.
+  void predict_within_step(int i);
+  // After a collision in such a step: the particle's new speed raises its cell's bound.
+  void note_speed(int i) {
+    const Flight& q = f_[i];
+    const double s = std::sqrt(q.vx * q.vx + q.vy * q.vy);
+    cell_speed_[q.cell] = std::max(cell_speed_[q.cell], s);
+    fastest_ = std::max(fastest_, s);
+  }
+  // Calls visit(cell, shift_x, shift_y, gap, column, row) for every occupied cell whose
+  // box comes within reach of (x, y) along both axes (gap: the larger of the two
+  // distances, 0 inside), each periodic image within reach on its own; column and row
+  // count from the grid's first, beyond it on periodic axes.
+  template <class Visit>
+  void for_each_cell_within(double x, double y, double reach, Visit&& visit) const;
   // A neighbour cell and the periodic image shift that brings its particles next to i.
   struct CellRef {
     int cell;
@@ -217,6 +234,7 @@ class EventDriver {
   std::vector<int> cell_of_;          // each slot's cell at the rebuild
   std::vector<int> cell_split_;       // the cell ranges of the threads' links
   std::vector<double> part_radius_;   // the largest radius of each range
+  std::vector<double> part_speed_;    // and the largest speed, when pruning
   struct PairOffer {
     int slot, partner;
     double time;
@@ -238,6 +256,12 @@ class EventDriver {
   bool needs_rebuild_ = true;
   bool velocities_changed_ = false;  // by invalidate(), since the last rebuild
   bool pruned_ = false;  // the predictions hold only up to the last step's end
+  // A pruned step keeps every particle on the cell list of its place at the rebuild and
+  // crosses no cells: each search reaches as far as the particles can move before the
+  // step ends (rebuild explains why). horizon_ is that end, rebuilt_at_ the rebuild's
+  // time, fastest_ the largest speed any particle has had since.
+  bool fixed_cells_ = false;
+  double horizon_ = 0.0, rebuilt_at_ = 0.0, fastest_ = 0.0;
   double largest_radius_ = 0.0;      // m, at the last rebuild
   std::vector<double> cell_speed_;   // fastest particle of each occupied cell, m/s
   std::vector<double> speed_;        // each particle's speed at a pruned rebuild, m/s

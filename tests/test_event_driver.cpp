@@ -71,6 +71,7 @@ void reference_advance(ParticleArrays& p, const Scene& s, double t_end, std::uin
 struct ReferenceCase {
   bool periodic;
   double cell_factor;
+  bool gravity;  // velocities changed every step: pruned steps, which cross no cells
 };
 
 class AgainstReference : public ::testing::TestWithParam<ReferenceCase> {};
@@ -84,6 +85,7 @@ TEST_P(AgainstReference, SameTrajectoriesAsAllPairsCode) {
   s.remedy.model = CollapseModel::none;  // the reference has no remedy
   s.engine.cell_size_m = param.cell_factor * s.particles.diameter_m;
   s.dt_s = 1e-3;
+  if (param.gravity) s.gravity_m_s2 = {0.0, -9.81};
   Simulation sim(s);
   ParticleArrays ref = sim.particles();
   const int n = static_cast<int>(ref.size());
@@ -93,10 +95,14 @@ TEST_P(AgainstReference, SameTrajectoriesAsAllPairsCode) {
   const int steps = 4;
   for (int k = 1; k <= steps; ++k) {
     sim.step();
+    // MODEL.md 3: the external forces' velocity update, then the free flight.
+    for (int i = 0; i < n; ++i) ref.vy[i] += s.gravity_m_s2.y * s.dt_s;
     reference_advance(ref, s, s.dt_s, ref_events);
   }
   const auto& c = sim.event_counters();
   EXPECT_EQ(c.collisions_pp + c.collisions_pw, ref_events);
+  // Those that left through a periodic side came back in on the other.
+  EXPECT_EQ(count_outside(sim.particles(), s.domain, 1e-12), 0);
   EXPECT_GT(ref_events, 20u);
   const double tol = 1e-9 * s.particles.diameter_m;
   // The engine reorders slots for locality: compare particle by id.
@@ -115,9 +121,13 @@ TEST_P(AgainstReference, SameTrajectoriesAsAllPairsCode) {
   }
 }
 
+// With cells of one diameter a particle's searches within a pruned step reach beyond its
+// 3 x 3 block (it flies about 0.4 d per step here), so those cases test the wider search.
 INSTANTIATE_TEST_SUITE_P(Boundaries, AgainstReference,
-                         ::testing::Values(ReferenceCase{false, 1.0}, ReferenceCase{true, 1.0},
-                                           ReferenceCase{false, 2.5}, ReferenceCase{true, 1.7}));
+                         ::testing::Values(ReferenceCase{false, 1.0, false}, ReferenceCase{true, 1.0, false},
+                                           ReferenceCase{false, 2.5, false}, ReferenceCase{true, 1.7, false},
+                                           ReferenceCase{false, 1.0, true}, ReferenceCase{true, 1.0, true},
+                                           ReferenceCase{false, 2.5, true}, ReferenceCase{true, 3.0, true}));
 
 TEST(EventDriver, ElasticSmoothWalledBoxKeepsEnergyOver1e5Collisions) {
   Scene s = test::walled_box(0.02, 0.02);
@@ -189,18 +199,33 @@ TEST(EventDriver, SameSceneAndSeedGiveIdenticalResults) {
   EXPECT_NE(particles_csv(a.particles()), particles_csv(c.particles()));
 }
 
-TEST(EventDriver, PredictingOnlyWithinTheStepChangesNothing) {
+// The largest distance between the places of each particle (by id) in two runs.
+double largest_separation(const ParticleArrays& a, const ParticleArrays& b) {
+  std::vector<std::size_t> slot_of(a.size() + b.size() + 1);
+  for (std::size_t k = 0; k < b.size(); ++k) slot_of[b.id[k]] = k;
+  double worst = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const std::size_t j = slot_of[a.id[k]];
+    worst = std::max(worst, std::hypot(a.x[k] - b.x[j], a.y[k] - b.y[j]));
+  }
+  return worst;
+}
+
+TEST(EventDriver, PrunedStepsCrossNoCellsAndFindWhatFullSearchesFind) {
   // Gravity changes every velocity every step, so each rebuild predicts only what can
-  // happen before the step ends. Everything the step runs is predicted exactly either
-  // way: the runs must agree bit for bit, collisions, walls and crossings alike.
+  // happen before the step ends, and the step crosses no cells: every particle stays on
+  // the list of its place at the rebuild and each search reaches as far as anyone can fly
+  // by the step's end. Against full rebuilds, which cross cells: the same collisions and
+  // walls, the places apart by round-off only (a flight goes in one piece, not from
+  // crossing to crossing), for as long as the collisions do not amplify it much.
   Scene s = test::walled_box(0.01, 0.01);
   test::random_gas(s, 0.2, 100.0);
   s.gravity_m_s2 = {0.0, -9.81};
   s.particle_collision = {0.9, 0.28, 0.0};
   s.wall_collision = {0.8, 0.3, 0.0};
   // Cells of 4 d and steps in which a particle flies up to about 2 d (10 m/s): some
-  // neighbour cells are out of reach and some are not, and a reach that left out the
-  // speeds misses collisions here.
+  // neighbour cells are out of reach and some are not, some searches reach beyond the
+  // 3 x 3 block, and a reach that left out the speeds misses collisions here.
   s.engine.cell_size_m = 4.0 * s.particles.diameter_m;
   s.dt_s = 1e-4;
   // A pruned rebuild tests each pair once and offers the time to both particles, across
@@ -212,18 +237,29 @@ TEST(EventDriver, PredictingOnlyWithinTheStepChangesNothing) {
   s.engine.threads = 1;
   s.engine.prune_rebuilds = false;
   Simulation full(s);
-  for (int k = 0; k < 300; ++k) {
+  const double d = s.particles.diameter_m;
+  // Four steps hold over 300 collisions here, with the places still within 1e-10 d.
+  for (int k = 0; k < 4; ++k) {
     pruned.step();
     pruned_threads.step();
     full.step();
   }
-  EXPECT_EQ(particles_csv(pruned_threads.particles()), particles_csv(full.particles()));
   EXPECT_GT(full.event_counters().collisions_pp, 300u);
-  EXPECT_GT(full.event_counters().collisions_pw, 10u);
   EXPECT_EQ(pruned.event_counters().collisions_pp, full.event_counters().collisions_pp);
   EXPECT_EQ(pruned.event_counters().collisions_pw, full.event_counters().collisions_pw);
-  EXPECT_EQ(pruned.event_counters().cell_crossings, full.event_counters().cell_crossings);
-  EXPECT_EQ(particles_csv(pruned.particles()), particles_csv(full.particles()));
+  EXPECT_LE(largest_separation(pruned.particles(), full.particles()), 1e-9 * d);
+  EXPECT_GT(full.event_counters().cell_crossings, 100u);
+  EXPECT_EQ(pruned.event_counters().cell_crossings, 0u);
+  // Longer, where the runs part ways: never an overlap, and the threads agree bit for bit.
+  double worst = 0.0;
+  for (int k = 4; k < 300; ++k) {
+    pruned.step();
+    pruned_threads.step();
+    worst = std::max(worst, measure_overlap(pruned.particles(), s.domain).max_depth_m);
+  }
+  EXPECT_LE(worst, 1e-9 * d);
+  EXPECT_GT(pruned.event_counters().collisions_pw, 10u);
+  EXPECT_EQ(particles_csv(pruned_threads.particles()), particles_csv(pruned.particles()));
 }
 
 TEST(EventDriver, NeighbourCellSizeDoesNotChangeTheResult) {
