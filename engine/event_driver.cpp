@@ -260,14 +260,17 @@ void EventDriver::predict_pairs_once(double horizon) {
       for (int c = 0; c < count; ++c)
         for (int j = head_[cells[c].cell]; j >= 0; j = f[j].next)
           test(j, qi.x + cells[c].shift_x, qi.y + cells[c].shift_y);
-      // Beyond the 3 x 3 block (a cell or more away) only when this particle is fast
-      // enough to get there: it tests those pairs itself, since the partner may not be.
-      const double near = qi.r + largest_radius_ + speed_[i] * time + slack;
-      if (near + fastest_ * time < far) continue;
-      for_each_cell_within(qi.x, qi.y, near + fastest_ * time,
+      // Beyond the 3 x 3 block, a cell or more away, a pair can meet only if the faster
+      // of the two closes that gap: r_i + r_j + 2 v T >= a cell. So the fast particles
+      // alone search there (a slow one of the pair is found by the fast one), each as far
+      // as it and a particle as fast can close: one fast particle does not widen everyone's search.
+      const double speed = speed_[i];
+      const double near = qi.r + largest_radius_ + slack;
+      if (near + 2.0 * speed * time < far) continue;
+      for_each_cell_within(qi.x, qi.y, near + 2.0 * speed * time,
                            [&](int cell, double sx, double sy, double gap, int column, int row) {
                              if (std::abs(column - qi.ix) < 2 && std::abs(row - qi.iy) < 2) return;
-                             if (gap > near + cell_speed_[cell] * time) return;
+                             if (gap > near + (speed + std::min(cell_speed_[cell], speed)) * time) return;
                              for (int j = head_[cell]; j >= 0; j = f[j].next) test(j, qi.x + sx, qi.y + sy);
                            });
     }

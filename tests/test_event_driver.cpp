@@ -262,6 +262,34 @@ TEST(EventDriver, PrunedStepsCrossNoCellsAndFindWhatFullSearchesFind) {
   EXPECT_EQ(particles_csv(pruned_threads.particles()), particles_csv(pruned.particles()));
 }
 
+TEST(EventDriver, PrunedStepsFindPartnersBeyondTheBlock) {
+  // Two particles two cells apart (cells of 4 d), beyond each other's 3 x 3 block, meet
+  // within the step: head-on at 10 m/s each, and a fast one at 20 m/s onto one at rest,
+  // from either side. Pruned steps must find them, as the full search does.
+  struct Case {
+    double va, vb;
+  };
+  for (const Case c : {Case{10.0, -10.0}, Case{20.0, 0.0}, Case{0.0, -20.0}}) {
+    Scene s = test::walled_box(0.01, 0.01);
+    s.gravity_m_s2 = {0.0, -9.81};
+    s.engine.cell_size_m = 2e-3;
+    s.dt_s = 1e-4;
+    s.particle_collision = {1.0, 0.0, 0.0};
+    for (const bool prune : {true, false}) {
+      s.engine.prune_rebuilds = prune;
+      ParticleArrays p;
+      // Cells 0 and 2 of their row: 2.1 mm from a to b's cell, 1.7 mm to close at 20 m/s.
+      p.add(0, 1.9e-3, 5e-3, c.va, 0.0, 0.0, s.particles.diameter_m, s.particles.density_kg_m3);
+      p.add(1, 4.1e-3, 5e-3, c.vb, 0.0, 0.0, s.particles.diameter_m, s.particles.density_kg_m3);
+      Simulation sim(s, p);
+      sim.step();
+      EXPECT_EQ(sim.event_counters().collisions_pp, 1u) << c.va << " " << c.vb << " prune " << prune;
+      EXPECT_EQ(sim.event_counters().cell_crossings > 0, !prune);
+      EXPECT_LE(measure_overlap(sim.particles(), s.domain).max_depth_m, 1e-9 * s.particles.diameter_m);
+    }
+  }
+}
+
 TEST(EventDriver, NeighbourCellSizeDoesNotChangeTheResult) {
   // Within the horizon where round-off stays small, any legal cell size gives the same
   // trajectories.
