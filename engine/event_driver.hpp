@@ -8,6 +8,9 @@
 // two. Predictions are invalidated lazily: an event remembers its partner's collision
 // counter and is recomputed when popped if the partner has collided since (DynamO). The
 // future-event list is a calendar queue, so the cost per event does not grow with N.
+// A step whose velocities were changed from outside (forces) crosses no cells: its
+// particles stay on the rebuild's lists and the searches reach as far as anyone can fly
+// before the step ends (rebuild()).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
