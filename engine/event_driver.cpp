@@ -512,15 +512,29 @@ void EventDriver::predict_within_step(int i) {
   const double ahead = std::max(horizon_ - now_, 0.0), since = std::max(horizon_ - rebuilt_at_, 0.0);
   const double slack = 1e-9 * (grid_.cell_width() + grid_.cell_height());
   const double near = q.r + largest_radius_ + std::sqrt(q.vx * q.vx + q.vy * q.vy) * ahead + slack;
-  double best = kNever;
-  int partner = kNoPartner;
+  // The cells without an image shift go through scan_lists, nine at a time (in a dense
+  // bed these searches are most of the work); the few across a periodic side one by one.
+  Earliest best{kNever, kNoPartner};
+  int heads[9];
+  int count = 0;
+  auto flush = [&] {
+    best = scan_lists(q, xi, yi, heads, count, best);
+    count = 0;
+  };
   for_each_cell_within(xi, yi, near + fastest_ * since, [&](int cell, double sx, double sy, double gap, int, int) {
     if (gap > near + cell_speed_[cell] * since) return;
+    if (sx == 0.0 && sy == 0.0) {
+      heads[count++] = head_[cell];
+      if (count == 9) flush();
+      return;
+    }
     const CellRef ref{cell, sx, sy};
-    scan_cells(i, &ref, 1, xi, yi, best, partner);
+    scan_cells(i, &ref, 1, xi, yi, best.time, best.partner);
   });
+  if (count > 0) flush();
   Prediction& pr = pred_[i];
-  pr.event_time = best;
+  pr.event_time = best.time;
+  const int partner = best.partner;
   pr.partner = partner;
   pr.partner_count = partner >= 0 ? f_[partner].count : 0;
   predict_wall(i, xi, yi);
