@@ -57,19 +57,11 @@ Vec2 interpolate_gas_velocity(const GasSolver& gas, double x, double y) {
 }
 
 GasGradients gas_gradients(const GasSolver& gas, const GasNodeWeights& w) {
-  // d/dx of the bilinear v interpolation and d/dy of the bilinear u interpolation: the
-  // weights (1 - fs)(1 - ft), fs (1 - ft), (1 - fs) ft, fs ft differentiate to
-  // (-(1 - ft), (1 - ft), -ft, ft) / dx (and likewise in y).
-  const double dx = gas.dx(), dy = gas.dy();
   const NodeWeights &wu = w.u, &wv = w.v;
-  // Recover the fractional positions from the weights: w1 + w3 = fs, w2 + w3 = ft.
-  const double ft_v = wv.w[2] + wv.w[3];
-  const double fs_u = wu.w[1] + wu.w[3];
-  const double dvdx = ((1 - ft_v) * (gas.v()(wv.i[1], wv.j[1]) - gas.v()(wv.i[0], wv.j[0])) +
-                       ft_v * (gas.v()(wv.i[3], wv.j[3]) - gas.v()(wv.i[2], wv.j[2]))) / dx;
-  const double dudy = ((1 - fs_u) * (gas.u()(wu.i[2], wu.j[2]) - gas.u()(wu.i[0], wu.j[0])) +
-                       fs_u * (gas.u()(wu.i[3], wu.j[3]) - gas.u()(wu.i[1], wu.j[1]))) / dy;
-  return {dvdx, dvdx - dudy};
+  auto nodes = [](const Field2D& f, const NodeWeights& nw) {
+    return std::array<double, 4>{f(nw.i[0], nw.j[0]), f(nw.i[1], nw.j[1]), f(nw.i[2], nw.j[2]), f(nw.i[3], nw.j[3])};
+  };
+  return gas_gradients(nodes(gas.u(), wu), wu.w, nodes(gas.v(), wv), wv.w, gas.dx(), gas.dy());
 }
 
 GasGradients gas_gradients(const GasSolver& gas, double x, double y) {

@@ -139,6 +139,28 @@ struct GasGradients {
 };
 GasGradients gas_gradients(const GasSolver& gas, double x, double y);
 GasGradients gas_gradients(const GasSolver& gas, const GasNodeWeights& w);
+// The same from the velocity nodes of the two lattices in NodeWeights' order and their
+// weights (the arithmetic both forms share).
+inline GasGradients gas_gradients(const std::array<double, 4>& u_nodes, const std::array<double, 4>& wu,
+                                  const std::array<double, 4>& v_nodes, const std::array<double, 4>& wv, double dx,
+                                  double dy) {
+  // d/dx of the bilinear v interpolation and d/dy of the bilinear u interpolation: the
+  // weights (1 - fs)(1 - ft), fs (1 - ft), (1 - fs) ft, fs ft differentiate to
+  // (-(1 - ft), (1 - ft), -ft, ft) / dx (and likewise in y). The fractions come back from
+  // the weights: w1 + w3 = fs, w2 + w3 = ft.
+  const double ft_v = wv[2] + wv[3];
+  const double fs_u = wu[1] + wu[3];
+  const double dvdx = ((1 - ft_v) * (v_nodes[1] - v_nodes[0]) + ft_v * (v_nodes[3] - v_nodes[2])) / dx;
+  const double dudy = ((1 - fs_u) * (u_nodes[2] - u_nodes[0]) + fs_u * (u_nodes[3] - u_nodes[1])) / dy;
+  return {dvdx, dvdx - dudy};
+}
+// The same from the force loop's flat stencils into the fields' values: bit for bit the
+// gradients of the weights of the same point.
+inline GasGradients gas_gradients(const double* u, const NodeStencil& su, const double* v, const NodeStencil& sv,
+                                  double dx, double dy) {
+  return gas_gradients({u[su.at[0]], u[su.at[1]], u[su.at[2]], u[su.at[3]]}, su.w,
+                       {v[sv.at[0]], v[sv.at[1]], v[sv.at[2]], v[sv.at[3]]}, sv.w, dx, dy);
+}
 
 // Adds the reaction of a force F (N) exerted by the gas on a particle at (x, y) to the gas
 // momentum source: -F w / (dx dy D) on each node, D the slab depth (MODEL.md 1).

@@ -308,7 +308,8 @@ void Simulation::apply_gas_forces() {
   const double dt = scene_.dt_s;
   const ForceSpec& forces = scene_.forces;
   const GasNodeLattices lattices(gas.grid());
-  const double cell_area = gas.dx() * gas.dy();
+  const double gas_dx = gas.dx(), gas_dy = gas.dy();
+  const double cell_area = gas_dx * gas_dy;
   const double* gas_u = gas.u().values().data();
   const double* gas_v = gas.v().values().data();
   const bool reaction = scene_.forces.two_way;
@@ -397,7 +398,7 @@ void Simulation::apply_gas_forces() {
         }
         if (forces.needs_gradients()) {
           // Gradients only when a lift force or the torque is on (issue 3: skip what is unused).
-          const GasGradients grad = gas_gradients(gas, gas_node_weights(lattices, particles_.x[i], particles_.y[i]));
+          const GasGradients grad = gas_gradients(gas_u, s.u_nodes, gas_v, s.v_nodes, gas_dx, gas_dy);
           // Eq. 7: omega_r = omega - (1/2) curl u.
           const double omega_r = particles_.omega[i] - 0.5 * grad.vorticity;
           if (forces.shear_lift) f += shear_lift_force(slip, grad.dvdx, e, d, state);

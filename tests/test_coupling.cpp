@@ -2,10 +2,10 @@
 // fraction from particles.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
-
-#include <cmath>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -69,6 +69,34 @@ TEST(Coupling, StencilsAddressTheNodesOfTheWeights) {
         }
       }
     }
+  }
+}
+
+TEST(Coupling, GradientsFromStencilsAreThoseFromWeights) {
+  // The force loop takes the lift's and the torque's gradients from its stencils: the same
+  // bits as from NodeWeights, on walled and periodic grids, beyond the grid too.
+  for (const bool periodic : {false, true}) {
+    GasGridSpec g = riser_grid();
+    if (periodic) g.sides[0] = g.sides[1] = GasSide{GasBoundaryKind::periodic};
+    GasSolver gas(g, GasProperties{}, GasSolverSettings{});
+    std::mt19937_64 rng(6);
+    std::uniform_real_distribution<double> speed(-3.0, 3.0);
+    for (double& u : gas.u_mutable().values()) u = speed(rng);
+    for (double& v : gas.v_mutable().values()) v = speed(rng);
+    const GasNodeLattices lattices(g);
+    std::uniform_real_distribution<double> ux(-0.01, g.width_m + 0.01), uy(-0.01, g.height_m + 0.01);
+    int sheared = 0;
+    for (int k = 0; k < 1000; ++k) {
+      const double x = ux(rng), y = uy(rng);
+      const GasGradients a = gas_gradients(gas, gas_node_weights(lattices, x, y));
+      const GasGradients b =
+          gas_gradients(gas.u().values().data(), lattices.u.stencil(lattices.u.cell(x, y)), gas.v().values().data(),
+                        lattices.v.stencil(lattices.v.cell(x, y)), gas.dx(), gas.dy());
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.dvdx), std::bit_cast<std::uint64_t>(b.dvdx)) << x << ", " << y;
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.vorticity), std::bit_cast<std::uint64_t>(b.vorticity)) << x << ", " << y;
+      sheared += a.dvdx != 0.0;
+    }
+    EXPECT_GT(sheared, 500);  // points folded onto a wall's nodes have none
   }
 }
 
