@@ -234,7 +234,7 @@ void EventDriver::predict_pairs_once(double horizon) {
   };
   const double time = std::max(horizon - now_, 0.0);
   const double w = grid_.cell_width(), h = grid_.cell_height();
-  const double slack = 1e-9 * (w + h);  // the round-off of the cell assignment
+  const double slack = cell_slack();
   const double far = std::min(w, h) - slack;  // the least gap to a cell beyond the block
   auto pairs = [&](std::size_t part, std::size_t begin, std::size_t end) {
     std::vector<PairOffer>& foreign = foreign_offers_[part];
@@ -429,7 +429,7 @@ EventDriver::Reach EventDriver::reach_of(const Flight& q, double speed, double h
   return {{q.x - q.ix * w, 0.0, (q.ix + 1) * w - q.x},
           {q.y - q.iy * h, 0.0, (q.iy + 1) * h - q.y},
           q.r + largest_radius_,
-          1e-9 * (w + h),
+          cell_slack(),
           std::max(horizon - now_, 0.0),
           speed,
           cell_speed_.data()};
@@ -510,8 +510,7 @@ void EventDriver::predict_within_step(int i) {
   const double xi = q.x + q.vx * dt;
   const double yi = q.y + q.vy * dt;
   const double ahead = std::max(horizon_ - now_, 0.0), since = std::max(horizon_ - rebuilt_at_, 0.0);
-  const double slack = 1e-9 * (grid_.cell_width() + grid_.cell_height());
-  const double near = q.r + largest_radius_ + std::sqrt(q.vx * q.vx + q.vy * q.vy) * ahead + slack;
+  const double near = q.r + largest_radius_ + std::sqrt(q.vx * q.vx + q.vy * q.vy) * ahead + cell_slack();
   // The cells without an image shift go through scan_lists, nine at a time (in a dense
   // bed these searches are most of the work); the few across a periodic side one by one.
   Earliest best{kNever, kNoPartner};

@@ -226,6 +226,9 @@ class EventDriver {
     }
   };
   Reach reach_of(const Flight& q, double speed, double horizon) const;
+  // What every reach adds for the round-off of the cell assignment (a centre a hair
+  // outside the cell it was put in), m.
+  double cell_slack() const { return 1e-9 * (grid_.cell_width() + grid_.cell_height()); }
   // The same for the four cells after q's (half the block: each pair is tested once).
   int reachable_forward_cells(const Flight& q, double speed, double horizon, CellRef* out) const;
   // A pruned rebuild's pair predictions, each pair tested once (needs three or more cells
