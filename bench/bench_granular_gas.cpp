@@ -71,6 +71,13 @@ BENCHMARK(BM_GranularGas)
     ->ArgsProduct({{5, 30}, {10000}, {100, 130, 160, 200, 250, 300, 400, 500}})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(1.0);
+// The cost per collision against N between the sizes: where the working set
+// (about 130 bytes a particle) leaves each cache level.
+BENCHMARK(BM_GranularGas)
+    ->Name("BM_GranularGasSizeSweep")
+    ->ArgsProduct({{5, 30}, {3000, 20000, 40000, 70000, 200000, 400000}, {0}})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 }  // namespace
 

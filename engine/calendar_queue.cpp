@@ -7,6 +7,7 @@ namespace riser {
 
 void CalendarQueue::build(const std::vector<double>& keys, double horizon) {
   const int n = static_cast<int>(keys.size());
+  ++epoch_;
   horizon_ = horizon;
   node_.resize(n);
   overflow_head_ = -1;
@@ -137,6 +138,7 @@ void CalendarQueue::move_all_to_overflow() {
 
 void CalendarQueue::start_year(double year_start, double width) {
   move_all_to_overflow();
+  ++epoch_;
   year_start_ = year_start;
   set_width(width);
   current_ = 0;

@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/prefetch.hpp"
+
 namespace riser {
 
 class CalendarQueue {
@@ -32,17 +34,26 @@ class CalendarQueue {
     return min_item_ >= 0 ? node_[min_item_].key : kInfinity;
   }
   double key(int i) const { return node_[i].key; }
-  // An item likely to come up soon (the first of the bucket `ahead` buckets on), or -1;
-  // its queue entry is fetched into the cache on the way. For prefetching only: the item
-  // may leave or be overtaken before its turn.
-  int upcoming(int ahead) const {
-    const int b = current_ + ahead;
-    if (b >= buckets_) return -1;
-    const int i = head_[b];
-    if (i >= 0) __builtin_prefetch(&node_[i]);
-    return i;
-  }
   std::size_t size() const { return node_.size(); }
+  // For prefetching: the buckets are numbered from the year's first, the current one holds
+  // the earliest keys, and epoch() changes whenever the numbering starts anew.
+  int current_bucket() const { return current_; }
+  std::uint64_t epoch() const { return epoch_; }
+  int first_in_bucket(int b) const { return b < buckets_ ? head_[b] : -1; }
+  int next_in_bucket(int i) const { return node_[i].next; }
+  // Bucket b's entry after `skip` others, if the ones before it are in the cache (asked for
+  // by the calls with smaller skips), so that the list is followed without waiting.
+  void prefetch_entry_after(int b, int skip) const {
+    int i = b < buckets_ ? head_[b] : -1;
+    for (int k = 0; k < skip && i >= 0; ++k) i = node_[i].next;
+    if (i >= 0) prefetch(&node_[i]);
+  }
+  // What update(i) will read: i's entry, then the entries beside it in its bucket.
+  void prefetch_entry(int i) const { prefetch(&node_[i]); }
+  void prefetch_list_neighbours(int i) const {
+    prefetch(&node_[node_[i].prev < 0 ? i : node_[i].prev]);
+    prefetch(&node_[node_[i].next < 0 ? i : node_[i].next]);
+  }
 
  private:
   static constexpr double kInfinity = __builtin_huge_val();
@@ -80,6 +91,7 @@ class CalendarQueue {
   bool min_valid_ = false;
   std::uint64_t pops_this_year_ = 0;
   int count_in_year_ = 0;       // entries in buckets (not overflow)
+  std::uint64_t epoch_ = 0;
 };
 
 }  // namespace riser

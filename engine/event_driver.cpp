@@ -1,12 +1,14 @@
 #include "engine/event_driver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 #include <fmt/format.h>
 
 #include "engine/collision_time.hpp"
+#include "engine/prefetch.hpp"
 
 namespace riser {
 
@@ -601,6 +603,7 @@ void EventDriver::prepare(double t_end) {
     for (std::size_t i = begin; i < end; ++i) keys_[i] = next_time(static_cast<int>(i));
   });
   heap_.build(keys_, t_end);
+  looking_ahead_ = p_.size() >= settings_.look_ahead_particles && head_.size() >= 3;
   prepared_ = true;
   prepared_for_ = t_end;
 }
@@ -625,15 +628,116 @@ void EventDriver::process_events(double t_end) {
       // Events come in time order, which is random in space: beyond the caches (10^5
       // particles), each would wait for its particle's memory. Asking for a particle of a
       // bucket a few ahead lets that wait overlap this event's work.
-      if (const int soon = heap_.upcoming(kPrefetchAhead); soon >= 0) {
-        __builtin_prefetch(&f_[soon]);
-        __builtin_prefetch(&pred_[soon]);
-      }
+      if (looking_ahead_) prefetch_upcoming();
       if (pred_[i].cross_time <= pred_[i].event_time) {
         handle_crossing(i);
       } else {
         handle_interaction(i);
       }
+    }
+  }
+}
+
+void EventDriver::prefetch_upcoming() {
+  const int now = heap_.current_bucket();
+  if (heap_.epoch() != staged_epoch_) {
+    staged_epoch_ = heap_.epoch();
+    for (int& s : staged_) s = now;
+  }
+  // Stage s looks kLookAheadStages - s buckets ahead: a bucket reaches each stage after
+  // the one before it, so each reads only what the previous one asked for.
+  for (int stage = 0; stage < kLookAheadStages; ++stage) {
+    const int reach = now + kLookAheadStages - stage;
+    while (staged_[stage] < reach) prefetch_stage(stage, ++staged_[stage]);
+  }
+}
+
+void EventDriver::prefetch_stage(int stage, int bucket) {
+  // What the bucket's events will read, one dependency deeper per stage: its first three
+  // queue entries, one after the other (a bucket holds about two); each event's records,
+  // listed for the stages after; then for a collision its partner's records and queue
+  // entry and the cell heads of its block, the particles of that block with the partner's
+  // cell heads and queue neighbours, and the particles of the partner's block; for a
+  // crossing the heads of its old and new cells and of the strip it comes next to, then
+  // their first particles. A wall event counts as its own partner and an empty cell as
+  // particle 0, without a branch: a wasted prefetch costs less than a mispredicted guess.
+  LookAheadBucket& listed = look_ahead_[bucket % kLookAheadRing];
+  switch (stage) {
+    case 0:
+      heap_.prefetch_entry_after(bucket, 0);
+      return;
+    case 1:
+      heap_.prefetch_entry_after(bucket, 1);
+      return;
+    case 2:
+      heap_.prefetch_entry_after(bucket, 2);
+      return;
+    case 3:
+      listed.count = 0;
+      for (int j = heap_.first_in_bucket(bucket); j >= 0 && listed.count < kLookAheadWidth;
+           j = heap_.next_in_bucket(j)) {
+        listed.event[listed.count++].particle = j;
+        prefetch(&f_[j]);
+        prefetch(&pred_[j]);
+      }
+      return;
+    default:
+      break;
+  }
+  const int nx = grid_.nx();
+  const int last = static_cast<int>(head_.size()) - 3;
+  auto row_of_three = [&](int middle, int across) {
+    return std::array<int, 3>{std::clamp(middle - across, 0, last), std::clamp(middle, 0, last),
+                              std::clamp(middle + across, 0, last)};
+  };
+  auto block_rows = [&](int cell, auto&& each_row) {
+    for (int r = -1; r <= 1; ++r) each_row(std::clamp(cell + r * nx - 1, 0, last));
+  };
+  auto block_heads = [&](int cell) {
+    block_rows(cell, [&](int first) {
+      prefetch(&head_[first]);
+      prefetch(&head_[first + 2]);
+    });
+  };
+  auto block_particles = [&](int cell) {
+    block_rows(cell, [&](int first) {
+      for (int k = 0; k < 3; ++k) prefetch(&f_[std::max(head_[first + k], 0)]);
+    });
+  };
+  for (int k = 0; k < listed.count; ++k) {
+    LookAheadEvent& e = listed.event[k];
+    if (stage == 4) {
+      const Prediction& pj = pred_[e.particle];
+      e.cell = f_[e.particle].cell;
+      e.crossing = pj.cross_time <= pj.event_time;
+      if (e.crossing) {
+        // handle_crossing: the old cell's list, the new cell's head and the strip beyond it.
+        const int along[4] = {1, -1, nx, -nx}, across[4] = {nx, nx, 1, 1};
+        e.partner = e.particle;
+        e.strip = e.cell + 2 * along[pj.cross_dir];
+        e.across = across[pj.cross_dir];
+        prefetch(&head_[e.cell]);
+        prefetch(&head_[std::clamp(e.cell + along[pj.cross_dir], 0, last)]);
+        for (int c : row_of_three(e.strip, e.across)) prefetch(&head_[c]);
+      } else {
+        e.partner = pj.partner >= 0 ? pj.partner : e.particle;
+        block_heads(e.cell);
+        prefetch(&f_[e.partner]);
+        prefetch(&pred_[e.partner]);
+        heap_.prefetch_entry(e.partner);
+      }
+    } else if (stage == 5) {
+      if (e.crossing) {
+        prefetch(&f_[std::max(head_[e.cell], 0)]);
+        for (int c : row_of_three(e.strip, e.across)) prefetch(&f_[std::max(head_[c], 0)]);
+      } else {
+        block_particles(e.cell);
+        e.partner_cell = f_[e.partner].cell;
+        block_heads(e.partner_cell);
+        heap_.prefetch_list_neighbours(e.partner);
+      }
+    } else if (!e.crossing) {
+      block_particles(e.partner_cell);
     }
   }
 }

@@ -44,6 +44,7 @@ struct EventDriverSettings {
   bool spin = true;          // false: no friction anywhere, spins never change
   std::uint64_t max_events_per_step = 0;  // hard cap on events inside one advance_to
   bool prune_rebuilds = true;  // see EngineSpec::prune_rebuilds
+  std::size_t look_ahead_particles = 32768;  // see EngineSpec::look_ahead_particles
 };
 
 struct EventCounters {
@@ -165,7 +166,29 @@ class EventDriver {
   void sort_by_cell();
   void fold_periodic_images();
   static constexpr std::uint64_t kSortEvery = 16;  // rebuilds between sorts by cell
-  static constexpr int kPrefetchAhead = 2;         // buckets of the event queue
+  // Beyond the caches an event's work is mostly waiting for memory: events come in time
+  // order, which is random in space. The queue's next buckets say which particles come
+  // next, so their memory is asked for a few buckets ahead, in stages (prefetch_stage);
+  // within the caches that costs more than it saves (settings: look_ahead_particles).
+  static constexpr int kLookAheadStages = 7;
+  static constexpr int kLookAheadRing = 8;   // buckets listed at once (> the stages)
+  static constexpr int kLookAheadWidth = 8;  // events listed per bucket (about two are)
+  void prefetch_upcoming();
+  void prefetch_stage(int stage, int bucket);
+  struct LookAheadEvent {
+    int particle, cell, partner, partner_cell;
+    bool crossing;
+    int strip, across;  // a crossing's strip: the cells strip - across, strip, strip + across
+
+  };
+  struct LookAheadBucket {
+    int count = 0;
+    LookAheadEvent event[kLookAheadWidth];
+  };
+  bool looking_ahead_ = false;  // set by prepare()
+  LookAheadBucket look_ahead_[kLookAheadRing];
+  std::uint64_t staged_epoch_ = ~0ULL;  // the queue's bucket numbering that staged_ counts in
+  int staged_[kLookAheadStages] = {};   // the last bucket each stage has done
   void predict_wall(int i, double xi, double yi);
   void predict_crossing(int i);
   void consider(int i, int partner, double time);

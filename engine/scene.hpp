@@ -59,6 +59,9 @@ struct EngineSpec {
   // all the step runs). No key in a scene file: results do not depend on it, and the tests
   // check that.
   bool prune_rebuilds = true;
+  // From how many particles the event loop prefetches the queue's next events (beyond
+  // the caches, where it pays; docs/performance.md). No key either: it never changes results.
+  std::size_t look_ahead_particles = 32768;
 };
 
 // The gas phase (MODEL.md 5). Without it particles move through vacuum, as in issue 2.

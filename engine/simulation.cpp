@@ -74,6 +74,7 @@ EventDriverSettings Simulation::driver_settings(const Scene& scene, const Partic
   d.remedy = scene.remedy;
   d.spin = spins_can_change(scene);
   d.prune_rebuilds = scene.engine.prune_rebuilds;
+  d.look_ahead_particles = scene.engine.look_ahead_particles;
   const double dmax = largest_diameter(p, scene.particles.diameter_m);
   double nu = 0.0;
   for (double r : p.radius) nu += std::numbers::pi * r * r;

@@ -290,6 +290,35 @@ TEST(EventDriver, PrunedStepsFindPartnersBeyondTheBlock) {
   }
 }
 
+TEST(EventDriver, LookingAheadChangesNothing) {
+  // The event loop's look-ahead only prefetches (it runs from 32,768 particles on): forced
+  // on, the same bytes must come out, in a periodic gas with free flights and crossings
+  // and in a walled box under gravity whose steps are pruned, with walls, spins and cells
+  // at the grid's edges. Under the sanitizers it also checks every index it reads.
+  Scene gas = test::periodic_box(0.01, 0.01);
+  test::random_gas(gas, 0.3, 0.5);
+  gas.particle_collision = {0.9, 0.2, 0.3};
+  gas.dt_s = 2e-4;
+  Scene box = test::walled_box(0.01, 0.01);
+  test::random_gas(box, 0.3, 0.5);
+  box.gravity_m_s2 = {0.0, -9.81};
+  box.particle_collision = {0.9, 0.2, 0.3};
+  box.wall_collision = {0.8, 0.3, 0.0};
+  box.dt_s = 1e-4;
+  for (Scene s : {gas, box}) {
+    Simulation plain(s);
+    s.engine.look_ahead_particles = 0;
+    Simulation looking(s);
+    for (int k = 0; k < 40; ++k) {
+      plain.step();
+      looking.step();
+    }
+    EXPECT_GT(plain.event_counters().collisions_pp, 500u);
+    EXPECT_EQ(particles_csv(looking.particles()), particles_csv(plain.particles()));
+    EXPECT_EQ(looking.event_counters().cell_crossings, plain.event_counters().cell_crossings);
+  }
+}
+
 TEST(EventDriver, NeighbourCellSizeDoesNotChangeTheResult) {
   // Within the horizon where round-off stays small, any legal cell size gives the same
   // trajectories.
