@@ -642,13 +642,18 @@ void EventDriver::prefetch_upcoming() {
   const int now = heap_.current_bucket();
   if (heap_.epoch() != staged_epoch_) {
     staged_epoch_ = heap_.epoch();
-    for (int& s : staged_) s = now;
+    staged_ = now;
+    for (int stage = 0; stage < kLookAheadStages; ++stage)
+      for (int b = now + 1; b <= now + kLookAheadStages - stage; ++b) prefetch_stage(stage, b);
   }
-  // Stage s looks kLookAheadStages - s buckets ahead: a bucket reaches each stage after
-  // the one before it, so each reads only what the previous one asked for.
-  for (int stage = 0; stage < kLookAheadStages; ++stage) {
-    const int reach = now + kLookAheadStages - stage;
-    while (staged_[stage] < reach) prefetch_stage(stage, ++staged_[stage]);
+  // Once per bucket (about every second event; a loop per stage would guess wrong which
+  // stages have work at every event): stage s looks kLookAheadStages - s buckets ahead, so
+  // a bucket reaches each stage a bucket after the one before it, and each reads only what
+  // the previous one asked for.
+  while (staged_ < now) {
+    ++staged_;
+    for (int stage = 0; stage < kLookAheadStages; ++stage)
+      prefetch_stage(stage, staged_ + kLookAheadStages - stage);
   }
 }
 
@@ -656,11 +661,12 @@ void EventDriver::prefetch_stage(int stage, int bucket) {
   // What the bucket's events will read, one dependency deeper per stage: its first three
   // queue entries, one after the other (a bucket holds about two); each event's records,
   // listed for the stages after; then for a collision its partner's records and queue
-  // entry and the cell heads of its block, the particles of that block with the partner's
-  // cell heads and queue neighbours, and the particles of the partner's block; for a
-  // crossing the heads of its old and new cells and of the strip it comes next to, then
-  // their first particles. A wall event counts as its own partner and an empty cell as
-  // particle 0, without a branch: a wasted prefetch costs less than a mispredicted guess.
+  // entry and the cell heads of its block, then the particles of that block and the
+  // partner's queue neighbours (the partner's own block overlaps it: prefetching that as
+  // well gained nothing); for a crossing the heads of its old and new cells and of the
+  // strip it comes next to, then their first particles. A wall event counts as its own
+  // partner and an empty cell as particle 0, without a branch: a wasted prefetch costs
+  // less than a mispredicted guess.
   LookAheadBucket& listed = look_ahead_[bucket % kLookAheadRing];
   switch (stage) {
     case 0:
@@ -713,7 +719,6 @@ void EventDriver::prefetch_stage(int stage, int bucket) {
       if (e.crossing) {
         // handle_crossing: the old cell's list, the new cell's head and the strip beyond it.
         const int along[4] = {1, -1, nx, -nx}, across[4] = {nx, nx, 1, 1};
-        e.partner = e.particle;
         e.strip = e.cell + 2 * along[pj.cross_dir];
         e.across = across[pj.cross_dir];
         prefetch(&head_[e.cell]);
@@ -732,12 +737,8 @@ void EventDriver::prefetch_stage(int stage, int bucket) {
         for (int c : row_of_three(e.strip, e.across)) prefetch(&f_[std::max(head_[c], 0)]);
       } else {
         block_particles(e.cell);
-        e.partner_cell = f_[e.partner].cell;
-        block_heads(e.partner_cell);
         heap_.prefetch_list_neighbours(e.partner);
       }
-    } else if (!e.crossing) {
-      block_particles(e.partner_cell);
     }
   }
 }

@@ -170,13 +170,13 @@ class EventDriver {
   // order, which is random in space. The queue's next buckets say which particles come
   // next, so their memory is asked for a few buckets ahead, in stages (prefetch_stage);
   // within the caches that costs more than it saves (settings: look_ahead_particles).
-  static constexpr int kLookAheadStages = 7;
+  static constexpr int kLookAheadStages = 6;
   static constexpr int kLookAheadRing = 8;   // buckets listed at once (> the stages)
   static constexpr int kLookAheadWidth = 8;  // events listed per bucket (about two are)
   void prefetch_upcoming();
   void prefetch_stage(int stage, int bucket);
   struct LookAheadEvent {
-    int particle, cell, partner, partner_cell;
+    int particle, cell, partner;  // partner: of a collision only
     bool crossing;
     int strip, across;  // a crossing's strip: the cells strip - across, strip, strip + across
 
@@ -188,7 +188,7 @@ class EventDriver {
   bool looking_ahead_ = false;  // set by prepare()
   LookAheadBucket look_ahead_[kLookAheadRing];
   std::uint64_t staged_epoch_ = ~0ULL;  // the queue's bucket numbering that staged_ counts in
-  int staged_[kLookAheadStages] = {};   // the last bucket each stage has done
+  int staged_ = 0;                      // the current bucket when the stages last ran
   void predict_wall(int i, double xi, double yi);
   void predict_crossing(int i);
   void consider(int i, int partner, double time);
