@@ -626,8 +626,8 @@ void EventDriver::process_events(double t_end) {
       if (same_instant > stall_cap)
         fail(fmt::format("{} events in a row happened at one instant", same_instant), i);
       // Events come in time order, which is random in space: beyond the caches (10^5
-      // particles), each would wait for its particle's memory. Asking for a particle of a
-      // bucket a few ahead lets that wait overlap this event's work.
+      // particles), each would wait for its memory. Asking for the next buckets' memory
+      // lets those waits overlap this event's work.
       if (looking_ahead_) prefetch_upcoming();
       if (pred_[i].cross_time <= pred_[i].event_time) {
         handle_crossing(i);

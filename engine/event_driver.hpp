@@ -179,7 +179,6 @@ class EventDriver {
     int particle, cell, partner;  // partner: of a collision only
     bool crossing;
     int strip, across;  // a crossing's strip: the cells strip - across, strip, strip + across
-
   };
   struct LookAheadBucket {
     int count = 0;
