@@ -718,11 +718,11 @@ void EventDriver::prefetch_stage(int stage, int bucket) {
       e.crossing = pj.cross_time <= pj.event_time;
       if (e.crossing) {
         // handle_crossing: the old cell's list, the new cell's head and the strip beyond it.
-        const int along[4] = {1, -1, nx, -nx}, across[4] = {nx, nx, 1, 1};
-        e.strip = e.cell + 2 * along[pj.cross_dir];
-        e.across = across[pj.cross_dir];
+        const StripStep step = strip_step(pj.cross_dir);
+        e.strip = e.cell + 2 * step.along;
+        e.across = step.across;
         prefetch(&head_[e.cell]);
-        prefetch(&head_[std::clamp(e.cell + along[pj.cross_dir], 0, last)]);
+        prefetch(&head_[std::clamp(e.cell + step.along, 0, last)]);
         for (int c : row_of_three(e.strip, e.across)) prefetch(&head_[c]);
       } else {
         e.partner = pj.partner >= 0 ? pj.partner : e.particle;
@@ -783,9 +783,9 @@ void EventDriver::handle_crossing(int i) {
   if (ix > 0 && iy > 0 && ix < nx - 1 && iy < grid_.ny() - 1) {
     // Inside the grid: the strip's middle cell lies one step along the crossing, its ends
     // one step across either way, all without image shifts.
-    const int along[4] = {1, -1, nx, -nx}, across[4] = {nx, nx, 1, 1};
-    const int* middle = head_.data() + q.cell + along[dir];
-    const int heads[3] = {middle[-across[dir]], middle[0], middle[across[dir]]};
+    const StripStep strip = strip_step(dir);
+    const int* middle = head_.data() + q.cell + strip.along;
+    const int heads[3] = {middle[-strip.across], middle[0], middle[strip.across]};
     e = scan_lists(q, q.x, q.y, heads, 3, e);
     if (e.partner >= 0) consider(i, e.partner, e.time);
     schedule(i);

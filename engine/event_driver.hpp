@@ -204,6 +204,16 @@ class EventDriver {
     q.t = t;
   }
   void handle_crossing(int i);
+  // Inside the grid, a crossing in direction dir (0:+x 1:-x 2:+y 3:-y) moves its particle
+  // `along` in the cell index, and the strip that comes into reach runs `across` it.
+  struct StripStep {
+    int along, across;
+  };
+  StripStep strip_step(int dir) const {
+    const int nx = grid_.nx();
+    const int along[4] = {1, -1, nx, -nx}, across[4] = {nx, nx, 1, 1};
+    return {along[dir], across[dir]};
+  }
   void handle_interaction(int i);
   void collide_pair(int a, int b);
   void collide_with_wall(int a, int wall);
