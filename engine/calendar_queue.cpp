@@ -99,16 +99,33 @@ void CalendarQueue::update(int i, double key) {
   }
 }
 
-void CalendarQueue::rescan_current() {
+bool CalendarQueue::rescan_current() {
   min_item_ = -1;
-  for (int j = head_[current_]; j >= 0; j = node_[j].next)
+  int count = 0;
+  double largest = -kInfinity;
+  for (int j = head_[current_]; j >= 0; j = node_[j].next) {
     if (min_item_ < 0 || less(j, min_item_)) min_item_ = j;
+    largest = std::max(largest, node_[j].key);
+    ++count;
+  }
+  entries_scanned_ += static_cast<std::uint64_t>(count);
   min_valid_ = true;
+  // A crowded bucket would be scanned again at every pop, O(n) each: one item far faster
+  // than the rest (a particle between two walls), or keys in a tight cluster. Narrower
+  // buckets from its minimum spread the crowd; equal keys cannot be spread, hence the test
+  // that the width at least halves (which also bounds how often this repeats).
+  constexpr int kCrowded = 32;
+  if (count <= kCrowded) return true;
+  const double start = node_[min_item_].key;
+  const double width = 2.0 * (largest - start) / static_cast<double>(count);
+  if (!(width > 0.0 && width < 0.5 * width_)) return true;
+  start_year(start, width);
+  return false;
 }
 
 void CalendarQueue::settle() {
   while (true) {
-    if (!min_valid_) rescan_current();
+    if (!min_valid_ && !rescan_current()) continue;
     if (min_item_ >= 0) return;
     if (count_in_year_ > 0) {  // a later bucket of this year holds the minimum
       do ++current_; while (head_[current_] < 0);

@@ -50,6 +50,8 @@ class CalendarQueue {
   }
   // What update(i) will read: i's entry, then the entries beside it in its bucket.
   void prefetch_entry(int i) const { prefetch(&node_[i]); }
+  // Entries looked at in finding the minima so far: about two a pop when the width fits.
+  std::uint64_t entries_scanned() const { return entries_scanned_; }
   void prefetch_list_neighbours(int i) const {
     prefetch(&node_[node_[i].prev < 0 ? i : node_[i].prev]);
     prefetch(&node_[node_[i].next < 0 ? i : node_[i].next]);
@@ -66,7 +68,9 @@ class CalendarQueue {
   int bucket_for(double key) const;  // kOverflow beyond the current year
   void link(int i, int bucket);
   void unlink(int i);
-  void rescan_current();
+  // Finds the current bucket's minimum; false, with new and narrower buckets, when the
+  // bucket held too many entries.
+  bool rescan_current();
   // Moves to the first non-empty bucket and caches its minimum.
   void settle();
   void start_year(double year_start, double width);
@@ -92,6 +96,7 @@ class CalendarQueue {
   std::uint64_t pops_this_year_ = 0;
   int count_in_year_ = 0;       // entries in buckets (not overflow)
   std::uint64_t epoch_ = 0;
+  std::uint64_t entries_scanned_ = 0;
 };
 
 }  // namespace riser

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer targets (make test-fuzz): RUNS mutated inputs each, seeded with the
-# presets, the test scenes and a checkpoint of the mini riser. A crash, a sanitizer report
-# or a timeout fails; the reproducer is left in the fuzz build directory.
+# presets, the test scenes, a checkpoint of the mini riser and the inputs of fuzz/seeds
+# (each one that once failed). A crash, a sanitizer report or a timeout fails; the
+# reproducer is left in the fuzz build directory.
 # Usage: scripts/run-fuzzers.sh RISER_CLI FUZZ_BUILD_DIR RUNS
 set -euo pipefail
 riser=$1 dir=$2 runs=$3
@@ -10,6 +11,9 @@ corpus=$dir/corpus
 rm -rf "$corpus"
 mkdir -p "$corpus/scene" "$corpus/checkpoint" "$dir/artifacts"
 cp "$root"/presets/*.toml "$root"/tests/data/*.toml "$corpus/scene/"
+for target in scene checkpoint; do
+  if [ -d "$root/fuzz/seeds/$target" ]; then cp "$root/fuzz/seeds/$target"/* "$corpus/$target/"; fi
+done
 
 # A real checkpoint, as a whole file (first byte even) and as its bare payload (odd).
 tmp=$(mktemp -d)

@@ -108,5 +108,41 @@ TEST(CalendarQueue, WithAHorizonPopsTheHeapsOrderUpToIt) {
   }
 }
 
+// One fast item inside a tight cluster of keys (a particle between two walls beside a
+// clump of simultaneous events, as in a fuzzer's checkpoint): the bucket the width was
+// chosen for holds the whole cluster, and without narrower buckets every pop would scan it
+// again (157 entries a pop here). The pops must keep the heap's order and look at a few
+// entries each. A cluster of equal keys cannot be spread: it must keep the order too, and
+// the narrowing must not repeat without end.
+TEST(CalendarQueue, ACrowdedBucketCostsAFewEntriesAPop) {
+  for (const bool tied : {false, true}) {
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::exponential_distribution<double> wait(1.0);  // keeps the spread items about 1000 a unit
+    const int spread = 1000, cluster = 2000;
+    std::vector<double> keys(1 + spread + cluster);
+    keys[0] = 0.3;  // the fast item
+    for (int i = 1; i <= spread; ++i) keys[i] = u(rng);
+    for (int i = spread + 1; i < static_cast<int>(keys.size()); ++i) keys[i] = 0.3 + (tied ? 0.0 : 1e-9 * u(rng));
+    EventHeap heap;
+    CalendarQueue cal;
+    heap.build(keys);
+    cal.build(keys);
+    const int pops = 20000;
+    for (int step = 0; step < pops; ++step) {
+      ASSERT_EQ(cal.top_key(), heap.top_key()) << "tied " << tied << " step " << step;
+      ASSERT_EQ(cal.top(), heap.top()) << "tied " << tied << " step " << step;
+      const int i = heap.top();
+      const double next = heap.top_key() + (i == 0 ? 1e-12 : wait(rng));
+      heap.update(i, next);
+      cal.update(i, next);
+    }
+    // Two entries a bucket is the design (1.4 a pop measured).
+    if (!tied) {
+      EXPECT_LT(static_cast<double>(cal.entries_scanned()) / pops, 4.0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace riser
