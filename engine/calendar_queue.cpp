@@ -102,12 +102,8 @@ void CalendarQueue::update(int i, double key) {
 bool CalendarQueue::rescan_current() {
   min_item_ = -1;
   int count = 0;
-  double largest = -kInfinity;
-  for (int j = head_[current_]; j >= 0; j = node_[j].next) {
+  for (int j = head_[current_]; j >= 0; j = node_[j].next, ++count)
     if (min_item_ < 0 || less(j, min_item_)) min_item_ = j;
-    largest = std::max(largest, node_[j].key);
-    ++count;
-  }
   entries_scanned_ += static_cast<std::uint64_t>(count);
   min_valid_ = true;
   // A crowded bucket would be scanned again at every pop, O(n) each: one item far faster
@@ -116,6 +112,8 @@ bool CalendarQueue::rescan_current() {
   // that the width at least halves (which also bounds how often this repeats).
   constexpr int kCrowded = 32;
   if (count <= kCrowded) return true;
+  double largest = -kInfinity;
+  for (int j = head_[current_]; j >= 0; j = node_[j].next) largest = std::max(largest, node_[j].key);
   const double start = node_[min_item_].key;
   const double width = 2.0 * (largest - start) / static_cast<double>(count);
   if (!(width > 0.0 && width < 0.5 * width_)) return true;
