@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer targets (make test-fuzz): RUNS mutated inputs each, seeded with the
-# presets, the test scenes, a checkpoint of the mini riser and the inputs of fuzz/seeds
-# (each one that once failed). A crash, a sanitizer report or a timeout fails; the
-# reproducer is left in the fuzz build directory.
+# presets, the test scenes and a checkpoint of the mini riser, after running once each of
+# the inputs of fuzz/seeds (each one that once failed). A crash, a sanitizer report or a
+# timeout fails; the reproducer is left in the fuzz build directory.
 # Usage: scripts/run-fuzzers.sh RISER_CLI FUZZ_BUILD_DIR RUNS
 set -euo pipefail
 riser=$1 dir=$2 runs=$3
@@ -11,9 +11,6 @@ corpus=$dir/corpus
 rm -rf "$corpus"
 mkdir -p "$corpus/scene" "$corpus/checkpoint" "$dir/artifacts"
 cp "$root"/presets/*.toml "$root"/tests/data/*.toml "$corpus/scene/"
-for target in scene checkpoint; do
-  if [ -d "$root/fuzz/seeds/$target" ]; then cp "$root/fuzz/seeds/$target"/* "$corpus/$target/"; fi
-done
 
 # A real checkpoint, as a whole file (first byte even) and as its bare payload (odd).
 tmp=$(mktemp -d)
@@ -25,6 +22,15 @@ trap 'rm -rf "$tmp"' EXIT
 max_len=$(( $(stat -c %s "$corpus/checkpoint/file") + 1024 ))
 
 export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+# The seeds run alone, not in the corpus: mutants of a slow input are slow too, and would
+# spend the run's time there instead of on new paths.
+for target in scene checkpoint; do
+  seeds=("$root/fuzz/seeds/$target"/*)
+  [ -e "${seeds[0]}" ] || continue
+  echo "fuzz: $target, ${#seeds[@]} regression seeds"
+  "$dir/bin/fuzz_$target" -timeout=20 -rss_limit_mb=4096 "${seeds[@]}" 2> "$dir/fuzz_${target}_seeds.log" \
+    || { tail -n 60 "$dir/fuzz_${target}_seeds.log"; echo "fuzz: $target seeds FAILED"; exit 1; }
+done
 for target in scene checkpoint; do
   len=8192
   [ "$target" = checkpoint ] && len=$max_len
