@@ -129,9 +129,11 @@ Simulation::Resumed Simulation::read_resumed(const Scene& scene, ByteReader& r) 
   r.expect_tag("simulation");
   Resumed parts{scene, {}, &r};
   parts.scene.engine.cell_size_m = r.get<double>("the neighbour-cell size");
-  parts.scene.engine.max_events_per_step = r.get<std::uint64_t>("the event cap");
-  if (!(parts.scene.engine.cell_size_m > 0.0) || parts.scene.engine.max_events_per_step == 0)
-    r.fail("the engine settings", "impossible values");
+  const auto saved_cap = r.get<std::uint64_t>("the event cap");
+  if (!(parts.scene.engine.cell_size_m > 0.0) || saved_cap == 0) r.fail("the engine settings", "impossible values");
+  // The automatic cap depends on the count at the start, so the saved one continues the
+  // run; a cap the scene names is the same number, unless a caller lowers it (the fuzzer).
+  if (parts.scene.engine.max_events_per_step == 0) parts.scene.engine.max_events_per_step = saved_cap;
   ParticleArrays& p = parts.particles;
   for (auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.omega, &p.radius, &p.mass, &p.inertia, &p.last_collision_s})
     *v = r.get_vector<double>("the particle arrays");

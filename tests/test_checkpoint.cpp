@@ -56,6 +56,27 @@ TEST(Checkpoint, GasRiserWithFeedRestartsExactly) {
   expect_exact_restart(s, 100);
 }
 
+// The automatic event cap follows from the count at the start (10^6 + 2000 N), which the
+// feed changes: a resumed run keeps the saved one. A scene that names a cap (a caller
+// lowering it, as the checkpoint fuzzer does) is taken at its word.
+TEST(Checkpoint, TheEventCapContinuesUnlessTheSceneNamesOne) {
+  const Scene riser = load_scene(fs::path(RISER_TEST_DATA_DIR) / "mini-riser.toml", {"feed.mass_flux=25"});
+  Simulation first(riser);
+  const std::uint64_t cap = first.driver().settings().max_events_per_step;
+  for (int k = 0; k < 40; ++k) first.step();
+  ASSERT_NE(first.particles().size(), 300u);  // the feed changed the count
+  ByteWriter w;
+  first.save(w);
+  ByteReader r(w.bytes());
+  const Simulation resumed(riser, r);
+  EXPECT_EQ(resumed.driver().settings().max_events_per_step, cap);
+  Scene lowered = riser;
+  lowered.engine.max_events_per_step = 1234;
+  ByteReader again(w.bytes());
+  const Simulation capped(lowered, again);
+  EXPECT_EQ(capped.driver().settings().max_events_per_step, 1234u);
+}
+
 TEST(Checkpoint, ParticleArraysMustAgreeInLength) {
   Scene s = test::periodic_box(0.01, 0.01);
   test::random_gas(s, 0.1, 0.01);
