@@ -664,7 +664,8 @@ void EventDriver::prefetch_stage(int stage, int bucket) {
   // entry and the cell heads of its block, then the particles of that block and the
   // partner's queue neighbours (the partner's own block overlaps it: prefetching that as
   // well gained nothing); for a crossing the heads of its old and new cells and of the
-  // strip it comes next to, then their first particles. A wall event counts as its own
+  // strip it comes next to and its partner's record (whose collision count tells whether
+  // the prediction still holds), then the cells' first particles. A wall event counts as its own
   // partner and an empty cell as particle 0, without a branch: a wasted prefetch costs
   // less than a mispredicted guess.
   LookAheadBucket& listed = look_ahead_[bucket % kLookAheadRing];
@@ -723,6 +724,7 @@ void EventDriver::prefetch_stage(int stage, int bucket) {
         e.across = step.across;
         prefetch(&head_[e.cell]);
         prefetch(&head_[std::clamp(e.cell + step.along, 0, last)]);
+        prefetch(&f_[pj.partner >= 0 ? pj.partner : e.particle]);  // its collision count
         for (int c : row_of_three(e.strip, e.across)) prefetch(&head_[c]);
       } else {
         e.partner = pj.partner >= 0 ? pj.partner : e.particle;
