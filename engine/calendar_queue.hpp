@@ -50,12 +50,12 @@ class CalendarQueue {
   }
   // What update(i) will read: i's entry, then the entries beside it in its bucket.
   void prefetch_entry(int i) const { prefetch(&node_[i]); }
-  // Entries looked at in finding the minima so far: about two a pop when the width fits.
-  std::uint64_t entries_scanned() const { return entries_scanned_; }
   void prefetch_list_neighbours(int i) const {
     prefetch(&node_[node_[i].prev < 0 ? i : node_[i].prev]);
     prefetch(&node_[node_[i].next < 0 ? i : node_[i].next]);
   }
+  // Entries looked at in finding the minima so far: about two a pop when the width fits.
+  std::uint64_t entries_scanned() const { return entries_scanned_; }
 
  private:
   static constexpr double kInfinity = __builtin_huge_val();

@@ -665,9 +665,9 @@ void EventDriver::prefetch_stage(int stage, int bucket) {
   // partner's queue neighbours (the partner's own block overlaps it: prefetching that as
   // well gained nothing); for a crossing the heads of its old and new cells and of the
   // strip it comes next to and its partner's record (whose collision count tells whether
-  // the prediction still holds), then the cells' first particles. A wall event counts as its own
-  // partner and an empty cell as particle 0, without a branch: a wasted prefetch costs
-  // less than a mispredicted guess.
+  // the prediction still holds), then the cells' first particles. A wall event counts as
+  // its own partner and an empty cell as particle 0, without a branch: a wasted prefetch
+  // costs less than a mispredicted guess.
   LookAheadBucket& listed = look_ahead_[bucket % kLookAheadRing];
   switch (stage) {
     case 0:
