@@ -717,6 +717,8 @@ void EventDriver::prefetch_stage(int stage, int bucket) {
       const Prediction& pj = pred_[e.particle];
       e.cell = f_[e.particle].cell;
       e.crossing = pj.cross_time <= pj.event_time;
+      e.partner = pj.partner >= 0 ? pj.partner : e.particle;
+      prefetch(&f_[e.partner]);  // a crossing reads its collision count, a collision all of it
       if (e.crossing) {
         // handle_crossing: the old cell's list, the new cell's head and the strip beyond it.
         const StripStep step = strip_step(pj.cross_dir);
@@ -724,12 +726,9 @@ void EventDriver::prefetch_stage(int stage, int bucket) {
         e.across = step.across;
         prefetch(&head_[e.cell]);
         prefetch(&head_[std::clamp(e.cell + step.along, 0, last)]);
-        prefetch(&f_[pj.partner >= 0 ? pj.partner : e.particle]);  // its collision count
         for (int c : row_of_three(e.strip, e.across)) prefetch(&head_[c]);
       } else {
-        e.partner = pj.partner >= 0 ? pj.partner : e.particle;
         block_heads(e.cell);
-        prefetch(&f_[e.partner]);
         prefetch(&pred_[e.partner]);
         heap_.prefetch_entry(e.partner);
       }

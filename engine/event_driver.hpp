@@ -176,7 +176,7 @@ class EventDriver {
   void prefetch_upcoming();
   void prefetch_stage(int stage, int bucket);
   struct LookAheadEvent {
-    int particle, cell, partner;  // partner: of a collision only
+    int particle, cell, partner;  // partner: the particle itself for a wall or no partner
     bool crossing;
     int strip, across;  // a crossing's strip: the cells strip - across, strip, strip + across
   };

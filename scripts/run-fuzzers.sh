@@ -22,20 +22,21 @@ trap 'rm -rf "$tmp"' EXIT
 max_len=$(( $(stat -c %s "$corpus/checkpoint/file") + 1024 ))
 
 export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+limits=(-timeout=20 -rss_limit_mb=4096)
 # The seeds run alone, not in the corpus: mutants of a slow input are slow too, and would
 # spend the run's time there instead of on new paths.
 for target in scene checkpoint; do
   seeds=("$root/fuzz/seeds/$target"/*)
   [ -e "${seeds[0]}" ] || continue
   echo "fuzz: $target, ${#seeds[@]} regression seeds"
-  "$dir/bin/fuzz_$target" -timeout=20 -rss_limit_mb=4096 "${seeds[@]}" 2> "$dir/fuzz_${target}_seeds.log" \
+  "$dir/bin/fuzz_$target" "${limits[@]}" "${seeds[@]}" 2> "$dir/fuzz_${target}_seeds.log" \
     || { tail -n 60 "$dir/fuzz_${target}_seeds.log"; echo "fuzz: $target seeds FAILED"; exit 1; }
 done
 for target in scene checkpoint; do
   len=8192
   [ "$target" = checkpoint ] && len=$max_len
   echo "fuzz: $target, $runs inputs"
-  "$dir/bin/fuzz_$target" -runs="$runs" -max_len="$len" -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 \
+  "$dir/bin/fuzz_$target" -runs="$runs" -max_len="$len" "${limits[@]}" -print_final_stats=1 \
     -artifact_prefix="$dir/artifacts/$target-" "$corpus/$target" 2> "$dir/fuzz_$target.log" \
     || { tail -n 60 "$dir/fuzz_$target.log"; echo "fuzz: $target FAILED (log: $dir/fuzz_$target.log)"; exit 1; }
   grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$dir/fuzz_$target.log" | sed "s/^/fuzz: $target: /"
