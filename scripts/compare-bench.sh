@@ -6,10 +6,12 @@
 # (docs/performance.md).
 #
 #   scripts/compare-bench.sh OLD_BENCH NEW_BENCH [ROUNDS] [FILTER] [MIN_TIME_S]
+#   (MIN_TIME_S holds only for cases registered without a MinTime of their own: the
+#   BM_GranularGas families run 1-2 s each whatever it says)
 #   scripts/compare-bench.sh /tmp/riser_bench.old build/bin/riser_bench 8 'BM_GranularGas/(5|30)/10000/0'
 set -euo pipefail
 if [[ $# -lt 2 ]]; then
-  sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'
   exit 2
 fi
 old=$1 new=$2 rounds=${3:-8} filter=${4:-'BM_GranularGas/(5|30)/10000/0'} min_time=${5:-0.3}
