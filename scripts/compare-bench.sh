@@ -10,6 +10,7 @@
 #   BM_GranularGas families run 1-2 s each whatever it says)
 #   scripts/compare-bench.sh /tmp/riser_bench.old build/bin/riser_bench 8 'BM_GranularGas/(5|30)/10000/0'
 set -euo pipefail
+source "$(dirname "$0")/bench-awk.sh"
 if [[ $# -lt 2 ]]; then
   sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'
   exit 2
@@ -23,20 +24,12 @@ for ((k = 1; k <= rounds; ++k)); do
     bin=$old
     [[ $which == new ]] && bin=$new
     "$bin" --benchmark_filter="$filter" --benchmark_min_time="$min_time" 2>/dev/null |
-      awk -v which="$which" -v round="$k" '/^BM_/ {
-        for (f = 1; f <= NF; ++f) if ($f ~ /^collisions_per_s=/) {
-          v = substr($f, 18); unit = substr(v, length(v) - 2, 1); v = substr(v, 1, length(v) - 3) + 0
-          if (unit == "k") v /= 1000
-          split($1, name, "/min_time"); print name[1], which, round, v
-        }
+      awk -v which="$which" -v round="$k" "$bench_awk_functions"'/^BM_/ {
+        v = collisions_rate()
+        if (v >= 0) { split($1, name, "/min_time"); print name[1], which, round, v }
       }'
   done
-done | sort -k1,1 -k2,2 -k3,3n | awk '
-  function median(list, n,   a, i, j, t) {
-    split(list, a, " ")
-    for (i = 1; i <= n; ++i) for (j = i + 1; j <= n; ++j) if (a[j] < a[i]) { t = a[i]; a[i] = a[j]; a[j] = t }
-    return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2
-  }
+done | sort -k1,1 -k2,2 -k3,3n | awk "$bench_awk_functions"'
   { key = $1 SUBSEP $2; runs[key] = runs[key] " " $4; count[key]++; if ($4 > best[key]) best[key] = $4
     value[$1, $2, $3] = $4; cases[$1] = 1; last_round[$1] = $3 }
   END {
