@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/branchless.hpp"
 #include "engine/prefetch.hpp"
 
 namespace riser {
@@ -42,17 +43,21 @@ class CalendarQueue {
   int first_in_bucket(int b) const { return b < buckets_ ? head_[b] : -1; }
   int next_in_bucket(int i) const { return node_[i].next; }
   // Bucket b's entry after `skip` others, if the ones before it are in the cache (asked for
-  // by the calls with smaller skips), so that the list is followed without waiting.
+  // by the calls with smaller skips), so that the list is followed without waiting. How
+  // long a bucket's list is, is a coin toss: a missing entry reads and asks for entry 0
+  // instead of branching.
   void prefetch_entry_after(int b, int skip) const {
     int i = b < buckets_ ? head_[b] : -1;
-    for (int k = 0; k < skip && i >= 0; ++k) i = node_[i].next;
-    if (i >= 0) prefetch(&node_[i]);
+    for (int k = 0; k < skip; ++k) i = next_or_none(i);
+    prefetch(&node_[slot_or_zero(i)]);
   }
+  // The entry after i in its bucket, -1 after the last and after none (-1).
+  int next_or_none(int i) const { return node_[slot_or_zero(i)].next | (i >> 31); }
   // What update(i) will read: i's entry, then the entries beside it in its bucket.
   void prefetch_entry(int i) const { prefetch(&node_[i]); }
   void prefetch_list_neighbours(int i) const {
-    prefetch(&node_[node_[i].prev < 0 ? i : node_[i].prev]);
-    prefetch(&node_[node_[i].next < 0 ? i : node_[i].next]);
+    prefetch(&node_[select_int(node_[i].prev >= 0, i, node_[i].prev)]);
+    prefetch(&node_[select_int(node_[i].next >= 0, i, node_[i].next)]);
   }
   // Entries looked at in finding the minima so far: about two a pop when the width fits.
   std::uint64_t entries_scanned() const { return entries_scanned_; }

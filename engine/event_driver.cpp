@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/branchless.hpp"
 #include "engine/collision_time.hpp"
 #include "engine/prefetch.hpp"
 
@@ -708,7 +709,7 @@ void EventDriver::prefetch_stage(int stage, int bucket) {
   };
   auto block_particles = [&](int cell) {
     block_rows(cell, [&](int first) {
-      for (int k = 0; k < 3; ++k) prefetch(&f_[std::max(head_[first + k], 0)]);
+      for (int k = 0; k < 3; ++k) prefetch(&f_[slot_or_zero(head_[first + k])]);
     });
   };
   for (int k = 0; k < listed.count; ++k) {
@@ -717,7 +718,7 @@ void EventDriver::prefetch_stage(int stage, int bucket) {
       const Prediction& pj = pred_[e.particle];
       e.cell = f_[e.particle].cell;
       e.crossing = pj.cross_time <= pj.event_time;
-      e.partner = pj.partner >= 0 ? pj.partner : e.particle;
+      e.partner = select_int(pj.partner >= 0, e.particle, pj.partner);
       prefetch(&f_[e.partner]);  // a crossing reads its collision count, a collision all of it
       if (e.crossing) {
         // handle_crossing: the old cell's list, the new cell's head and the strip beyond it.
@@ -734,8 +735,8 @@ void EventDriver::prefetch_stage(int stage, int bucket) {
       }
     } else if (stage == 5) {
       if (e.crossing) {
-        prefetch(&f_[std::max(head_[e.cell], 0)]);
-        for (int c : row_of_three(e.strip, e.across)) prefetch(&f_[std::max(head_[c], 0)]);
+        prefetch(&f_[slot_or_zero(head_[e.cell])]);
+        for (int c : row_of_three(e.strip, e.across)) prefetch(&f_[slot_or_zero(head_[c])]);
       } else {
         block_particles(e.cell);
         heap_.prefetch_list_neighbours(e.partner);

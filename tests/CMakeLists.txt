@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(engine_tests
   test_batch_means.cpp
   test_bouncing_ball.cpp
+  test_branchless.cpp
   test_checkpoint.cpp
   test_clusters.cpp
   test_collision_model.cpp
