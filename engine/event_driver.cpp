@@ -642,105 +642,92 @@ void EventDriver::process_events(double t_end) {
 void EventDriver::prefetch_upcoming() {
   const int now = heap_.current_bucket();
   if (heap_.epoch() != staged_epoch_) {
+    // The buckets are numbered anew (a step's queue, a new year): nothing is listed for
+    // them yet, and the stages fill again over the next few buckets.
     staged_epoch_ = heap_.epoch();
     staged_ = now;
-    for (int stage = 0; stage < kLookAheadStages; ++stage)
-      for (int b = now + 1; b <= now + kLookAheadStages - stage; ++b) prefetch_stage(stage, b);
+    for (LookAheadBucket& listed : look_ahead_) listed.count = 0;
   }
-  // Once per bucket (about every second event; a loop per stage would guess wrong which
-  // stages have work at every event): stage s looks kLookAheadStages - s buckets ahead, so
-  // a bucket reaches each stage a bucket after the one before it, and each reads only what
-  // the previous one asked for.
+  // Once per bucket (about every event; a loop per stage would guess wrong which stages
+  // have work at every event): stage s looks kLookAheadStages - s buckets ahead, so a
+  // bucket reaches each stage a bucket after the one before it, and each reads only what
+  // the previous one asked for. All six in one pass, without a call and a switch each.
   while (staged_ < now) {
-    ++staged_;
-    for (int stage = 0; stage < kLookAheadStages; ++stage)
-      prefetch_stage(stage, staged_ + kLookAheadStages - stage);
+    const int farthest = ++staged_ + kLookAheadStages;
+    heap_.prefetch_entry_after(farthest, 0);
+    heap_.prefetch_entry_after(farthest - 1, 1);
+    heap_.prefetch_entry_after(farthest - 2, 2);
+    list_upcoming(farthest - 3);
+    prefetch_cell_heads(farthest - 4);
+    prefetch_neighbours(farthest - 5);
   }
 }
 
-void EventDriver::prefetch_stage(int stage, int bucket) {
-  // What the bucket's events will read, one dependency deeper per stage: its first three
-  // queue entries, one after the other (a bucket holds about two); each event's records,
-  // listed for the stages after; then for a collision its partner's records and queue
-  // entry and the cell heads of its block, then the particles of that block and the
-  // partner's queue neighbours (the partner's own block overlaps it: prefetching that as
-  // well gained nothing); for a crossing the heads of its old and new cells and of the
-  // strip it comes next to and its partner's record (whose collision count tells whether
-  // the prediction still holds), then the cells' first particles. A wall event counts as
-  // its own partner and an empty cell as particle 0, without a branch: a wasted prefetch
-  // costs less than a mispredicted guess.
-  LookAheadBucket& listed = look_ahead_[bucket % kLookAheadRing];
-  switch (stage) {
-    case 0:
-      heap_.prefetch_entry_after(bucket, 0);
-      return;
-    case 1:
-      heap_.prefetch_entry_after(bucket, 1);
-      return;
-    case 2:
-      heap_.prefetch_entry_after(bucket, 2);
-      return;
-    case 3:
-      listed.count = 0;
-      for (int j = heap_.first_in_bucket(bucket); j >= 0 && listed.count < kLookAheadWidth;
-           j = heap_.next_in_bucket(j)) {
-        listed.event[listed.count++].particle = j;
-        prefetch(&f_[j]);
-        prefetch(&pred_[j]);
-      }
-      return;
-    default:
-      break;
+// What a bucket's events will read, one dependency deeper per stage (prefetch_upcoming):
+// its first three queue entries, one after the other (a bucket holds one or two); each
+// event's records, listed for the stages after; then for a collision its partner's records
+// and queue entry and the cell heads of its block, then the particles of that block and
+// the partner's queue neighbours (the partner's own block overlaps it: prefetching that as
+// well gained nothing); for a crossing the heads of its old and new cells and of the strip
+// it comes next to and its partner's record (whose collision count tells whether the
+// prediction still holds), then the cells' first particles. A wall event counts as its own
+// partner and an empty cell as particle 0, selected without a branch: those are coin
+// tosses, and a wasted prefetch costs less than a mispredicted guess. (Crossing or
+// collision is a coin toss too, but asking for both kinds' lines and selecting by mask
+// was 8 % slower than the branch.)
+inline void EventDriver::list_upcoming(int bucket) {
+  LookAheadBucket& listed = look_ahead_[bucket & (kLookAheadRing - 1)];
+  listed.count = 0;
+  for (int j = heap_.first_in_bucket(bucket); j >= 0 && listed.count < kLookAheadWidth; j = heap_.next_in_bucket(j)) {
+    listed.event[listed.count++].particle = j;
+    prefetch(&f_[j]);
+    prefetch(&pred_[j]);
   }
+}
+
+inline void EventDriver::prefetch_cell_heads(int bucket) {
+  LookAheadBucket& listed = look_ahead_[bucket & (kLookAheadRing - 1)];
   const int nx = grid_.nx();
   const int last = static_cast<int>(head_.size()) - 3;
-  auto row_of_three = [&](int middle, int across) {
-    return std::array<int, 3>{std::clamp(middle - across, 0, last), std::clamp(middle, 0, last),
-                              std::clamp(middle + across, 0, last)};
-  };
-  auto block_rows = [&](int cell, auto&& each_row) {
-    for (int r = -1; r <= 1; ++r) each_row(std::clamp(cell + r * nx - 1, 0, last));
-  };
-  auto block_heads = [&](int cell) {
-    block_rows(cell, [&](int first) {
-      prefetch(&head_[first]);
-      prefetch(&head_[first + 2]);
-    });
-  };
-  auto block_particles = [&](int cell) {
-    block_rows(cell, [&](int first) {
-      for (int k = 0; k < 3; ++k) prefetch(&f_[slot_or_zero(head_[first + k])]);
-    });
-  };
   for (int k = 0; k < listed.count; ++k) {
     LookAheadEvent& e = listed.event[k];
-    if (stage == 4) {
-      const Prediction& pj = pred_[e.particle];
-      e.cell = f_[e.particle].cell;
-      e.crossing = pj.cross_time <= pj.event_time;
-      e.partner = select_int(pj.partner >= 0, e.particle, pj.partner);
-      prefetch(&f_[e.partner]);  // a crossing reads its collision count, a collision all of it
-      if (e.crossing) {
-        // handle_crossing: the old cell's list, the new cell's head and the strip beyond it.
-        const StripStep step = strip_step(pj.cross_dir);
-        e.strip = e.cell + 2 * step.along;
-        e.across = step.across;
-        prefetch(&head_[e.cell]);
-        prefetch(&head_[std::clamp(e.cell + step.along, 0, last)]);
-        for (int c : row_of_three(e.strip, e.across)) prefetch(&head_[c]);
-      } else {
-        block_heads(e.cell);
-        prefetch(&pred_[e.partner]);
-        heap_.prefetch_entry(e.partner);
+    const Prediction& pj = pred_[e.particle];
+    e.cell = f_[e.particle].cell;
+    e.crossing = pj.cross_time <= pj.event_time;
+    e.partner = select_int(pj.partner >= 0, e.particle, pj.partner);
+    prefetch(&f_[e.partner]);  // a crossing reads its collision count, a collision all of it
+    if (e.crossing) {
+      // handle_crossing: the old cell's list, the new cell's head and the strip beyond it.
+      const StripStep step = strip_step(pj.cross_dir);
+      e.strip = e.cell + 2 * step.along;
+      e.across = step.across;
+      prefetch(&head_[e.cell]);
+      prefetch(&head_[std::clamp(e.cell + step.along, 0, last)]);
+      for (int c : strip_cells(e, last)) prefetch(&head_[c]);
+    } else {
+      for (int first : block_rows(e.cell, nx, last)) {
+        prefetch(&head_[first]);
+        prefetch(&head_[first + 2]);
       }
-    } else if (stage == 5) {
-      if (e.crossing) {
-        prefetch(&f_[slot_or_zero(head_[e.cell])]);
-        for (int c : row_of_three(e.strip, e.across)) prefetch(&f_[slot_or_zero(head_[c])]);
-      } else {
-        block_particles(e.cell);
-        heap_.prefetch_list_neighbours(e.partner);
-      }
+      prefetch(&pred_[e.partner]);
+      heap_.prefetch_entry(e.partner);
+    }
+  }
+}
+
+inline void EventDriver::prefetch_neighbours(int bucket) {
+  const LookAheadBucket& listed = look_ahead_[bucket & (kLookAheadRing - 1)];
+  const int nx = grid_.nx();
+  const int last = static_cast<int>(head_.size()) - 3;
+  for (int k = 0; k < listed.count; ++k) {
+    const LookAheadEvent& e = listed.event[k];
+    if (e.crossing) {
+      prefetch(&f_[slot_or_zero(head_[e.cell])]);
+      for (int c : strip_cells(e, last)) prefetch(&f_[slot_or_zero(head_[c])]);
+    } else {
+      for (int first : block_rows(e.cell, nx, last))
+        for (int c = 0; c < 3; ++c) prefetch(&f_[slot_or_zero(head_[first + c])]);
+      heap_.prefetch_list_neighbours(e.partner);
     }
   }
 }

@@ -12,6 +12,7 @@
 // particles stay on the rebuild's lists and the searches reach as far as anyone can fly
 // before the step ends (rebuild()).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -168,18 +169,32 @@ class EventDriver {
   static constexpr std::uint64_t kSortEvery = 16;  // rebuilds between sorts by cell
   // Beyond the caches an event's work is mostly waiting for memory: events come in time
   // order, which is random in space. The queue's next buckets say which particles come
-  // next, so their memory is asked for a few buckets ahead, in stages (prefetch_stage);
+  // next, so their memory is asked for a few buckets ahead, in stages (prefetch_upcoming);
   // within the caches that costs more than it saves (settings: look_ahead_particles).
-  static constexpr int kLookAheadStages = 6;
+  static constexpr int kLookAheadStages = 6;  // prefetch_upcoming runs them by name
   static constexpr int kLookAheadRing = 8;   // buckets listed at once (> the stages)
-  static constexpr int kLookAheadWidth = 8;  // events listed per bucket (about two are)
+  static constexpr int kLookAheadWidth = 8;  // events listed per bucket (one or two are)
+  static_assert((kLookAheadRing & (kLookAheadRing - 1)) == 0, "a power of two, for a bucket's slot");
   void prefetch_upcoming();
-  void prefetch_stage(int stage, int bucket);
+  // Its stages after the first three, for one bucket each (event_driver.cpp says what).
+  void list_upcoming(int bucket);
+  void prefetch_cell_heads(int bucket);
+  void prefetch_neighbours(int bucket);
   struct LookAheadEvent {
     int particle, cell, partner;  // partner: the particle itself for a wall or no partner
     bool crossing;
     int strip, across;  // a crossing's strip: the cells strip - across, strip, strip + across
   };
+  // The first cells of the three rows of the 3 x 3 block around a cell, and a crossing's
+  // strip of three, kept on the grid (a clamped border row only asks for a line it does
+  // not need).
+  static std::array<int, 3> block_rows(int cell, int nx, int last) {
+    return {std::clamp(cell - nx - 1, 0, last), std::clamp(cell - 1, 0, last), std::clamp(cell + nx - 1, 0, last)};
+  }
+  static std::array<int, 3> strip_cells(const LookAheadEvent& e, int last) {
+    return {std::clamp(e.strip - e.across, 0, last), std::clamp(e.strip, 0, last),
+            std::clamp(e.strip + e.across, 0, last)};
+  }
   struct LookAheadBucket {
     int count = 0;
     LookAheadEvent event[kLookAheadWidth];
