@@ -10,6 +10,7 @@ void CalendarQueue::build(const std::vector<double>& keys, double horizon) {
   ++epoch_;
   horizon_ = horizon;
   node_.resize(n);
+  overflow_prev_.resize(n);
   overflow_head_ = -1;
   count_in_year_ = 0;
   current_ = 0;
@@ -18,7 +19,7 @@ void CalendarQueue::build(const std::vector<double>& keys, double horizon) {
   // Width from the density of the earliest keys: about two entries per bucket there.
   sample_.clear();
   for (int i = n - 1; i >= 0; --i) {
-    node_[i] = {keys[i], -1, -1, kBeyondHorizon};
+    node_[i] = {keys[i], -1, kBeyondHorizon};
     if (keys[i] <= horizon && keys[i] < kInfinity) sample_.push_back(keys[i]);
   }
   const int near = static_cast<int>(sample_.size());
@@ -64,25 +65,38 @@ void CalendarQueue::link(int i, int bucket) {
     node_[i].bucket = kBeyondHorizon;
     return;
   }
-  int& head = bucket == kOverflow ? overflow_head_ : head_[bucket];
-  node_[i].next = head;
-  node_[i].prev = -1;
-  if (head >= 0) node_[head].prev = i;
-  head = i;
   node_[i].bucket = bucket;
-  if (bucket != kOverflow) ++count_in_year_;
+  if (bucket == kOverflow) {
+    node_[i].next = overflow_head_;
+    overflow_prev_[i] = -1;
+    if (overflow_head_ >= 0) overflow_prev_[overflow_head_] = i;
+    overflow_head_ = i;
+    return;
+  }
+  // A year's bucket is linked one way: linking touches the head and i alone, not the
+  // entry it displaces (beyond the caches, a write to a line of its own).
+  node_[i].next = head_[bucket];
+  head_[bucket] = i;
+  ++count_in_year_;
 }
 
 void CalendarQueue::unlink(int i) {
   const int b = node_[i].bucket;
   if (b == kBeyondHorizon) return;
-  if (node_[i].prev >= 0) {
-    node_[node_[i].prev].next = node_[i].next;
-  } else {
-    (b == kOverflow ? overflow_head_ : head_[b]) = node_[i].next;
+  const int after = node_[i].next;
+  if (b == kOverflow) {
+    // The overflow list can be long: linked both ways, the links back on the side.
+    const int before = overflow_prev_[i];
+    (before >= 0 ? node_[before].next : overflow_head_) = after;
+    if (after >= 0) overflow_prev_[after] = before;
+    return;
   }
-  if (node_[i].next >= 0) node_[node_[i].next].prev = node_[i].prev;
-  if (b != kOverflow) --count_in_year_;
+  // A bucket holds about two entries: the walk to i is short (a crowded one is split when
+  // it comes up, rescan_current).
+  int* link = &head_[b];
+  while (*link != i) link = &node_[*link].next;
+  *link = after;
+  --count_in_year_;
 }
 
 void CalendarQueue::update(int i, double key) {

@@ -1,7 +1,7 @@
 #pragma once
 // A calendar queue (Brown 1988) over particles, one entry each, keyed by the time of the
-// particle's next event: O(1) moves where a heap pays O(log N), and the cost per event does
-// not grow with N. Time is cut into buckets of width w_; a "year" of B buckets covers the
+// particle's next event: O(1) moves where a heap pays O(log N) (a move walks the two or so
+// entries of its old bucket), and the cost per event does not grow with N. Time is cut into buckets of width w_; a "year" of B buckets covers the
 // near future and later keys wait in an overflow list until their year comes. The width is
 // re-estimated every year from the observed event rate (about two entries per bucket).
 //
@@ -53,12 +53,8 @@ class CalendarQueue {
   }
   // The entry after i in its bucket, -1 after the last and after none (-1).
   int next_or_none(int i) const { return node_[slot_or_zero(i)].next | (i >> 31); }
-  // What update(i) will read: i's entry, then the entries beside it in its bucket.
+  // What update(i) reads first: i's entry.
   void prefetch_entry(int i) const { prefetch(&node_[i]); }
-  void prefetch_list_neighbours(int i) const {
-    prefetch(&node_[select_int(node_[i].prev >= 0, i, node_[i].prev)]);
-    prefetch(&node_[select_int(node_[i].next >= 0, i, node_[i].next)]);
-  }
   // Entries looked at in finding the minima so far: about two a pop when the width fits.
   std::uint64_t entries_scanned() const { return entries_scanned_; }
 
@@ -81,12 +77,14 @@ class CalendarQueue {
   void start_year(double year_start, double width);
   void move_all_to_overflow();
 
-  // One node per item: a move touches one cache line for the item itself.
+  // One node per item, four to a cache line. A year's buckets are linked one way (link);
+  // the overflow list both ways, with its links back in overflow_prev_.
   struct Node {
     double key;
-    int next, prev, bucket;
+    int next, bucket;
   };
   std::vector<Node> node_;
+  std::vector<int> overflow_prev_;
   std::vector<int> head_;       // per bucket
   int overflow_head_ = -1;
   int buckets_ = 1;

@@ -666,9 +666,8 @@ void EventDriver::prefetch_upcoming() {
 // What a bucket's events will read, one dependency deeper per stage (prefetch_upcoming):
 // its first three queue entries, one after the other (a bucket holds one or two); each
 // event's records, listed for the stages after; then for a collision its partner's records
-// and queue entry and the cell heads of its block, then the particles of that block and
-// the partner's queue neighbours (the partner's own block overlaps it: prefetching that as
-// well gained nothing); for a crossing the heads of its old and new cells and of the strip
+// and queue entry and the cell heads of its block, then the particles of that block (the
+// partner's own block overlaps it: prefetching that as well gained nothing); for a crossing the heads of its old and new cells and of the strip
 // it comes next to and its partner's record (whose collision count tells whether the
 // prediction still holds), then the cells' first particles. A wall event counts as its own
 // partner and an empty cell as particle 0, selected without a branch: those are coin
@@ -727,7 +726,6 @@ inline void EventDriver::prefetch_neighbours(int bucket) {
     } else {
       for (int first : block_rows(e.cell, nx, last))
         for (int c = 0; c < 3; ++c) prefetch(&f_[slot_or_zero(head_[first + c])]);
-      heap_.prefetch_list_neighbours(e.partner);
     }
   }
 }
