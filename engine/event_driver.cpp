@@ -730,6 +730,13 @@ inline void EventDriver::prefetch_neighbours(int bucket) {
   }
 }
 
+void EventDriver::prefetch_block(int i) const {
+  const int nx = grid_.nx();
+  const int last = static_cast<int>(head_.size()) - 3;
+  for (int first : block_rows(f_[i].cell, nx, last))
+    for (int c = 0; c < 3; ++c) prefetch(&f_[slot_or_zero(head_[first + c])]);
+}
+
 void EventDriver::handle_crossing(int i) {
   ++counters_.cell_crossings;
   const Domain& dom = settings_.domain;
@@ -800,6 +807,9 @@ void EventDriver::handle_interaction(int i) {
       predict(i);
       return;
     }
+    // The partner's block reaches a row or a column beyond i's, which no stage of the
+    // look-ahead asked for: asked for now, it comes while i's own block is searched.
+    if (looking_ahead_) prefetch_block(partner);
     collide_pair(i, partner);
     predict(i);
     predict(partner);

@@ -180,6 +180,7 @@ class EventDriver {
   void list_upcoming(int bucket);
   void prefetch_cell_heads(int bucket);
   void prefetch_neighbours(int bucket);
+  void prefetch_block(int i) const;  // the first particles of i's 3 x 3 block, at once
   struct LookAheadEvent {
     int particle, cell, partner;  // partner: the particle itself for a wall or no partner
     bool crossing;
