@@ -722,6 +722,14 @@ inline void EventDriver::prefetch_neighbours(int bucket) {
     const LookAheadEvent& e = listed.event[k];
     if (e.crossing) {
       prefetch(&f_[slot_or_zero(head_[e.cell])]);
+      // A crossing whose partner has collided since predicts anew from its new cell's
+      // whole block (the partner's record, asked for by the last stage, tells; a guess, as
+      // the partner may still collide before the crossing comes).
+      if (e.partner != e.particle && f_[e.partner].count != pred_[e.particle].partner_count) {
+        for (int first : block_rows(std::clamp(e.strip - (e.strip - e.cell) / 2, 0, last), nx, last))
+          for (int c = 0; c < 3; ++c) prefetch(&f_[slot_or_zero(head_[first + c])]);
+        continue;
+      }
       for (int c : strip_cells(e, last)) prefetch(&f_[slot_or_zero(head_[c])]);
     } else {
       for (int first : block_rows(e.cell, nx, last))
