@@ -1,9 +1,10 @@
 #pragma once
 // A calendar queue (Brown 1988) over particles, one entry each, keyed by the time of the
 // particle's next event: O(1) moves where a heap pays O(log N) (a move walks the two or so
-// entries of its old bucket), and the cost per event does not grow with N. Time is cut into buckets of width w_; a "year" of B buckets covers the
-// near future and later keys wait in an overflow list until their year comes. The width is
-// re-estimated every year from the observed event rate (about two entries per bucket).
+// entries of its old bucket), and the cost per event does not grow with N. Time is cut into
+// buckets of width w_; a "year" of B buckets covers the near future and later keys wait in
+// an overflow list until their year comes. The width is re-estimated every year from the
+// observed event rate (about two entries per bucket).
 //
 // It pops in exactly the order of EventHeap, ties broken by item index, so the two are
 // interchangeable and the heap serves as its reference in the tests.

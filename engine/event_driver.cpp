@@ -667,13 +667,20 @@ void EventDriver::prefetch_upcoming() {
 // its first three queue entries, one after the other (a bucket holds one or two); each
 // event's records, listed for the stages after; then for a collision its partner's records
 // and queue entry and the cell heads of its block, then the particles of that block (the
-// partner's own block overlaps it: prefetching that as well gained nothing); for a crossing the heads of its old and new cells and of the strip
-// it comes next to and its partner's record (whose collision count tells whether the
+// partner's block, which reaches beyond it, is asked for when the collision starts:
+// prefetch_block_at); for a crossing the heads of its old and new cells and of the strip it
+// comes next to and its partner's record (whose collision count tells whether the
 // prediction still holds), then the cells' first particles. A wall event counts as its own
 // partner and an empty cell as particle 0, selected without a branch: those are coin
 // tosses, and a wasted prefetch costs less than a mispredicted guess. (Crossing or
 // collision is a coin toss too, but asking for both kinds' lines and selecting by mask
 // was 8 % slower than the branch.)
+inline void EventDriver::prefetch_block_at(int cell) const {
+  const int last = static_cast<int>(head_.size()) - 3;
+  for (int first : block_rows(cell, grid_.nx(), last))
+    for (int c = 0; c < 3; ++c) prefetch(&f_[slot_or_zero(head_[first + c])]);
+}
+
 inline void EventDriver::list_upcoming(int bucket) {
   LookAheadBucket& listed = look_ahead_[bucket & (kLookAheadRing - 1)];
   listed.count = 0;
@@ -716,33 +723,24 @@ inline void EventDriver::prefetch_cell_heads(int bucket) {
 
 inline void EventDriver::prefetch_neighbours(int bucket) {
   const LookAheadBucket& listed = look_ahead_[bucket & (kLookAheadRing - 1)];
-  const int nx = grid_.nx();
   const int last = static_cast<int>(head_.size()) - 3;
   for (int k = 0; k < listed.count; ++k) {
     const LookAheadEvent& e = listed.event[k];
     if (e.crossing) {
       prefetch(&f_[slot_or_zero(head_[e.cell])]);
       // A crossing whose partner has collided since predicts anew from its new cell's
-      // whole block (the partner's record, asked for by the last stage, tells; a guess, as
-      // the partner may still collide before the crossing comes).
+      // whole block (the partner's record, asked for by the stage before, tells; a guess,
+      // as the partner may still collide before the crossing comes).
       if (e.partner != e.particle && f_[e.partner].count != pred_[e.particle].partner_count) {
-        for (int first : block_rows(std::clamp(e.strip - (e.strip - e.cell) / 2, 0, last), nx, last))
-          for (int c = 0; c < 3; ++c) prefetch(&f_[slot_or_zero(head_[first + c])]);
+        const int new_cell = e.cell + (e.strip - e.cell) / 2;  // the strip is two cells on
+        prefetch_block_at(std::clamp(new_cell, 0, last));
         continue;
       }
       for (int c : strip_cells(e, last)) prefetch(&f_[slot_or_zero(head_[c])]);
     } else {
-      for (int first : block_rows(e.cell, nx, last))
-        for (int c = 0; c < 3; ++c) prefetch(&f_[slot_or_zero(head_[first + c])]);
+      prefetch_block_at(e.cell);
     }
   }
-}
-
-void EventDriver::prefetch_block(int i) const {
-  const int nx = grid_.nx();
-  const int last = static_cast<int>(head_.size()) - 3;
-  for (int first : block_rows(f_[i].cell, nx, last))
-    for (int c = 0; c < 3; ++c) prefetch(&f_[slot_or_zero(head_[first + c])]);
 }
 
 void EventDriver::handle_crossing(int i) {
@@ -817,7 +815,7 @@ void EventDriver::handle_interaction(int i) {
     }
     // The partner's block reaches a row or a column beyond i's, which no stage of the
     // look-ahead asked for: asked for now, it comes while i's own block is searched.
-    if (looking_ahead_) prefetch_block(partner);
+    if (looking_ahead_) prefetch_block_at(f_[partner].cell);
     collide_pair(i, partner);
     predict(i);
     predict(partner);

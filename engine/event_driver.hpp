@@ -180,7 +180,9 @@ class EventDriver {
   void list_upcoming(int bucket);
   void prefetch_cell_heads(int bucket);
   void prefetch_neighbours(int bucket);
-  void prefetch_block(int i) const;  // the first particles of i's 3 x 3 block, at once
+  // The first particles of the 3 x 3 block around a cell (at the grid's border, clamped
+  // like block_rows: a wasted prefetch, never a read out of range).
+  void prefetch_block_at(int cell) const;
   struct LookAheadEvent {
     int particle, cell, partner;  // partner: the particle itself for a wall or no partner
     bool crossing;
