@@ -675,6 +675,11 @@ void EventDriver::prefetch_upcoming() {
 // tosses, and a wasted prefetch costs less than a mispredicted guess. (Crossing or
 // collision is a coin toss too, but asking for both kinds' lines and selecting by mask
 // was 8 % slower than the branch.)
+inline bool EventDriver::partner_collided_since(int i) const {
+  const Prediction& q = pred_[i];
+  return q.partner >= 0 && f_[q.partner].count != q.partner_count;
+}
+
 inline void EventDriver::prefetch_block_at(int cell) const {
   const int last = static_cast<int>(head_.size()) - 3;
   for (int first : block_rows(cell, grid_.nx(), last))
@@ -731,7 +736,7 @@ inline void EventDriver::prefetch_neighbours(int bucket) {
       // A crossing whose partner has collided since predicts anew from its new cell's
       // whole block (the partner's record, asked for by the stage before, tells; a guess,
       // as the partner may still collide before the crossing comes).
-      if (e.partner != e.particle && f_[e.partner].count != pred_[e.particle].partner_count) {
+      if (partner_collided_since(e.particle)) {
         const int new_cell = e.cell + (e.strip - e.cell) / 2;  // the strip is two cells on
         prefetch_block_at(std::clamp(new_cell, 0, last));
         continue;
@@ -770,8 +775,7 @@ void EventDriver::handle_crossing(int i) {
   cell_insert(i, ix, iy);
   predict_crossing(i);
 
-  const int partner = pred_[i].partner;
-  if (partner >= 0 && f_[partner].count != pred_[i].partner_count) {
+  if (partner_collided_since(i)) {
     ++counters_.stale_events;
     predict(i);
     return;
@@ -808,7 +812,7 @@ void EventDriver::handle_crossing(int i) {
 void EventDriver::handle_interaction(int i) {
   const int partner = pred_[i].partner;
   if (partner >= 0) {
-    if (f_[partner].count != pred_[i].partner_count) {
+    if (partner_collided_since(i)) {
       ++counters_.stale_events;
       predict(i);
       return;

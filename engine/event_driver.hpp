@@ -221,6 +221,8 @@ class EventDriver {
     q.y += q.vy * dt;
     q.t = t;
   }
+  // Whether i's predicted partner has collided since the prediction (which is then stale).
+  bool partner_collided_since(int i) const;
   void handle_crossing(int i);
   // Inside the grid, a crossing in direction dir (0:+x 1:-x 2:+y 3:-y) moves its particle
   // `along` in the cell index, and the strip that comes into reach runs `across` it.
