@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/branchless.hpp"
+#include "engine/huge_page_allocator.hpp"
 #include "engine/prefetch.hpp"
 
 namespace riser {
@@ -84,9 +85,10 @@ class CalendarQueue {
     double key;
     int next, bucket;
   };
-  std::vector<Node> node_;
-  std::vector<int> overflow_prev_;
-  std::vector<int> head_;       // per bucket
+  // On huge pages once large (huge_page_allocator.hpp): a move reads a random entry and head.
+  LargeVector<Node> node_;
+  LargeVector<int> overflow_prev_;
+  LargeVector<int> head_;       // per bucket
   int overflow_head_ = -1;
   int buckets_ = 1;
   double width_ = 1.0, inverse_width_ = 1.0;

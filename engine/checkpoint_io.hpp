@@ -26,8 +26,8 @@ class ByteWriter {
     const auto* b = reinterpret_cast<const char*>(&v);
     bytes_.append(b, sizeof(T));
   }
-  template <class T>
-  void put_vector(const std::vector<T>& v) {
+  template <class T, class Allocator>
+  void put_vector(const std::vector<T, Allocator>& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     put<std::uint64_t>(v.size());
     if (!v.empty()) bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
@@ -58,11 +58,11 @@ class ByteReader {
     pos_ += sizeof(T);
     return v;
   }
-  template <class T>
-  std::vector<T> get_vector(const char* what) {
+  template <class T, class Allocator = std::allocator<T>>
+  std::vector<T, Allocator> get_vector(const char* what) {
     const auto n = get<std::uint64_t>(what);
     if (n > (bytes_.size() - pos_) / sizeof(T)) fail(what, "its length runs past the end");
-    std::vector<T> v(static_cast<std::size_t>(n));
+    std::vector<T, Allocator> v(static_cast<std::size_t>(n));
     // memcpy from or to a null pointer is undefined even for zero bytes (an empty vector).
     if (!v.empty()) std::memcpy(v.data(), bytes_.data() + pos_, v.size() * sizeof(T));
     pos_ += v.size() * sizeof(T);

@@ -974,8 +974,8 @@ void EventDriver::restore(ByteReader& r) {
   pruned_ = false;
   fixed_cells_ = false;
   if (needs_rebuild_) return;
-  f_ = r.get_vector<Flight>("the flight records");
-  head_ = r.get_vector<int>("the neighbour-cell lists");
+  f_ = r.get_vector<Flight, HugePageAllocator<Flight>>("the flight records");
+  head_ = r.get_vector<int, HugePageAllocator<int>>("the neighbour-cell lists");
   const auto saved = r.get_vector<SavedPrediction>("the predictions");
   const int n = static_cast<int>(p_.size());
   pred_.resize(saved.size());

@@ -25,6 +25,7 @@
 #include "engine/collision_model.hpp"
 #include "engine/domain.hpp"
 #include "engine/calendar_queue.hpp"
+#include "engine/huge_page_allocator.hpp"
 #include "engine/particles.hpp"
 #include "engine/worker_pool.hpp"
 
@@ -324,8 +325,9 @@ class EventDriver {
   std::vector<double> cell_speed_;   // fastest particle of each occupied cell, m/s
   std::vector<double> speed_;        // each particle's speed at a pruned rebuild, m/s
 
-  std::vector<Flight> f_;
-  std::vector<int> head_;  // first particle of each cell, -1 if empty
+  // The records an event reads, on huge pages once they are large (huge_page_allocator.hpp).
+  LargeVector<Flight> f_;
+  LargeVector<int> head_;  // first particle of each cell, -1 if empty
   // For each column (row) and offset -1, 0, +1: the neighbour column (row, as the index
   // of its first cell), -1 off the grid, and the periodic image shift.
   struct Axis {
@@ -365,7 +367,7 @@ class EventDriver {
     std::uint32_t partner_count;
     std::int32_t cross_dir;
   };
-  std::vector<Prediction> pred_;
+  LargeVector<Prediction> pred_;
 };
 
 }  // namespace riser

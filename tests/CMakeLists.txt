@@ -13,6 +13,7 @@ add_executable(engine_tests
   test_dense_bed.cpp
   test_event_driver.cpp
   test_event_heap.cpp
+  test_huge_page_allocator.cpp
   test_feed.cpp
   test_gas_coupling.cpp
   test_gas_solver.cpp
