@@ -1,12 +1,15 @@
 // What this machine's memory gives a random access pattern like the event loop's beyond
 // the caches (docs/performance.md): the latency of one cache line fetched at a random
 // place in a working set of a given size, and how many such fetches overlap when several
-// independent chains of them run at once.
+// independent chains of them run at once; on ordinary 4 KiB pages and on the huge pages
+// the engine's large arrays use (engine/huge_page_allocator.hpp).
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
 #include <random>
 #include <vector>
+
+#include "engine/huge_page_allocator.hpp"
 
 namespace {
 
@@ -16,7 +19,8 @@ struct alignas(64) Node {
   std::uint32_t next;
 };
 
-std::vector<Node> random_cycle(std::size_t count) {
+template <class Nodes>
+Nodes random_cycle(std::size_t count) {
   std::vector<std::uint32_t> order(count);
   for (std::size_t i = 0; i < count; ++i) order[i] = static_cast<std::uint32_t>(i);
   std::mt19937_64 rng(12345);
@@ -24,16 +28,15 @@ std::vector<Node> random_cycle(std::size_t count) {
     std::uniform_int_distribution<std::size_t> pick(0, i - 1);
     std::swap(order[i], order[pick(rng)]);
   }
-  std::vector<Node> nodes(count);
+  Nodes nodes(count);
   for (std::size_t i = 0; i < count; ++i) nodes[order[i]].next = order[(i + 1) % count];
   return nodes;
 }
 
-// Args: working set in MiB, independent chains followed together.
-void BM_RandomLineFetch(benchmark::State& state) {
-  const std::size_t count = static_cast<std::size_t>(state.range(0)) << 20 >> 6;
+template <class Nodes>
+void follow_chains(benchmark::State& state, const Nodes& nodes) {
+  const std::size_t count = nodes.size();
   const int chains = static_cast<int>(state.range(1));
-  const std::vector<Node> nodes = random_cycle(count);
   std::vector<std::uint32_t> at(chains);
   // Spread the chains along the cycle so that they never walk the same lines.
   std::uint32_t p = 0;
@@ -52,6 +55,18 @@ void BM_RandomLineFetch(benchmark::State& state) {
   state.counters["time_per_line"] =
       benchmark::Counter(fetches, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_RandomLineFetch)->ArgsProduct({{1, 4, 8, 16, 64}, {1, 8, 24}})->Unit(benchmark::kMicrosecond);
+
+// Args: working set in MiB, independent chains followed together, huge pages (1) or not.
+void BM_RandomLineFetch(benchmark::State& state) {
+  const std::size_t count = static_cast<std::size_t>(state.range(0)) << 20 >> 6;
+  if (state.range(2) == 1) {
+    follow_chains(state, random_cycle<riser::LargeVector<Node>>(count));
+  } else {
+    follow_chains(state, random_cycle<std::vector<Node>>(count));
+  }
+}
+BENCHMARK(BM_RandomLineFetch)
+    ->ArgsProduct({{1, 4, 8, 16, 64}, {1, 8, 24}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
