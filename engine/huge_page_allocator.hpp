@@ -30,7 +30,9 @@ inline constexpr std::size_t kPageBytes = std::size_t{2} << 20;
 // and a few such arrays waste at most a page each.
 inline constexpr std::size_t kSmallestBytes = kPageBytes / 4;
 constexpr bool worth_it(std::size_t bytes) { return bytes >= kSmallestBytes; }
-constexpr std::size_t rounded_up(std::size_t bytes) { return (bytes + kPageBytes - 1) / kPageBytes * kPageBytes; }
+constexpr std::size_t rounded_up(std::size_t bytes) {
+  return (bytes + kPageBytes - 1) / kPageBytes * kPageBytes;
+}
 }  // namespace huge_pages
 
 template <class T>

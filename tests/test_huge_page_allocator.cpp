@@ -27,7 +27,9 @@ std::string huge_page_mode() {
   std::string line;
   std::getline(in, line);
   const auto open = line.find('['), close = line.find(']');
-  return open == std::string::npos || close == std::string::npos ? "" : line.substr(open + 1, close - open - 1);
+  return open == std::string::npos || close == std::string::npos
+             ? ""
+             : line.substr(open + 1, close - open - 1);
 }
 
 // Whether the kernel counts the mapping that holds p as eligible for huge pages
@@ -40,7 +42,8 @@ int eligible_for_huge_pages(const void* p) {
     std::uintptr_t begin = 0, end = 0;
     char dash = 0;
     std::istringstream range(line);
-    if (range >> std::hex >> begin >> dash >> end && dash == '-' && line.find(':') > line.find(' ')) {
+    if (range >> std::hex >> begin >> dash >> end && dash == '-' &&
+        line.find(':') > line.find(' ')) {
       inside = address(p) >= begin && address(p) < end;
       continue;
     }
@@ -68,7 +71,8 @@ TEST(HugePageAllocator, GrowingAcrossTheThresholdKeepsTheContents) {
   LargeVector<std::int64_t> v;
   for (std::int64_t k = 0; k < 300000; ++k) v.push_back(3 * k + 1);  // 2.4 MB, several moves
   ASSERT_EQ(v.size(), 300000u);
-  for (std::int64_t k = 0; k < 300000; k += 997) ASSERT_EQ(v[static_cast<std::size_t>(k)], 3 * k + 1);
+  for (std::int64_t k = 0; k < 300000; k += 997)
+    ASSERT_EQ(v[static_cast<std::size_t>(k)], 3 * k + 1);
   LargeVector<std::int64_t> copy = v;
   EXPECT_EQ(copy, v);
   v.clear();
@@ -78,7 +82,8 @@ TEST(HugePageAllocator, GrowingAcrossTheThresholdKeepsTheContents) {
 
 TEST(HugePageAllocator, TheKernelMayBackLargeArraysWithHugePages) {
   const std::string mode = huge_page_mode();
-  if (mode != "always" && mode != "madvise") GTEST_SKIP() << "no transparent huge pages on request here";
+  if (mode != "always" && mode != "madvise")
+    GTEST_SKIP() << "no transparent huge pages on request here";
   LargeVector<Record> records(huge_pages::kPageBytes / sizeof(Record));
   const int eligible = eligible_for_huge_pages(records.data());
   if (eligible < 0) GTEST_SKIP() << "the kernel does not report THPeligible";
