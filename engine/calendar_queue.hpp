@@ -85,9 +85,10 @@ class CalendarQueue {
     double key;
     int next, bucket;
   };
-  // On huge pages once large (huge_page_allocator.hpp): a move reads a random entry and head.
+  // On huge pages once large (huge_page_allocator.hpp): a move reads a random entry and
+  // head. The overflow's links back are read only by the rare moves out of it.
   LargeVector<Node> node_;
-  LargeVector<int> overflow_prev_;
+  std::vector<int> overflow_prev_;
   LargeVector<int> head_;       // per bucket
   int overflow_head_ = -1;
   int buckets_ = 1;

@@ -738,7 +738,7 @@ inline void EventDriver::prefetch_neighbours(int bucket) {
       // as the partner may still collide before the crossing comes).
       if (partner_collided_since(e.particle)) {
         const int new_cell = e.cell + (e.strip - e.cell) / 2;  // the strip is two cells on
-        prefetch_block_at(std::clamp(new_cell, 0, last));
+        prefetch_block_at(new_cell);  // its rows are kept on the grid
         continue;
       }
       for (int c : strip_cells(e, last)) prefetch(&f_[slot_or_zero(head_[c])]);
