@@ -96,3 +96,7 @@ add_executable(stress_tests stress_suite.cpp)
 target_link_libraries(stress_tests PRIVATE riser_engine riser_options GTest::gtest_main)
 target_compile_definitions(stress_tests PRIVATE RISER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(stress_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS stress TIMEOUT 1800)
+
+# The benchmark scripts' arithmetic, against a stand-in benchmark with known counters.
+add_test(NAME scaling_ratio_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_scaling_ratio.sh)
+set_tests_properties(scaling_ratio_script PROPERTIES LABELS scripts TIMEOUT 60)
