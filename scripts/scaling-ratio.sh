@@ -5,11 +5,13 @@
 # their ratio; the script prints the median and the best (lowest) ratio over the rounds
 # (docs/performance.md). A round takes about 13 s: each case runs for at least 2 s.
 #
-# The phases are the L3's: other tenants take more or less of it, and a random pointer
-# chase through 16 MiB (the 10^5 gas's working set) measures from about 30 to 150 ns a
-# line. Each round starts with that chase, `BM_RandomLineFetch/16/1/1` for 0.2 s, and the
-# summary also gives the median ratio of the quieter half of the rounds (a chase at or
-# below the median), so that a code's ratio can be told from the machine's.
+# Part of the phases is the L3's: other tenants take more or less of it, and a random
+# pointer chase through 16 MiB (the 10^5 gas's working set, on huge pages) measured from
+# 95 to 160 ns a line over one morning. Each round starts with that chase,
+# `BM_RandomLineFetch/16/1/1` for 0.2 s. The summary gives the chase's median and range,
+# and the median ratio of the quieter half of the rounds (a chase at or below the
+# median): a record of the phase each figure was taken in. (Time taken from this virtual
+# machine as a whole slows 10^3 too; the chase does not see it.)
 #
 #   scripts/scaling-ratio.sh [BENCH] [ROUNDS]
 #   scripts/scaling-ratio.sh build/bin/riser_bench 8
