@@ -100,3 +100,5 @@ gtest_discover_tests(stress_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS stress 
 # The benchmark scripts' arithmetic, against a stand-in benchmark with known counters.
 add_test(NAME scaling_ratio_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_scaling_ratio.sh)
 set_tests_properties(scaling_ratio_script PROPERTIES LABELS scripts TIMEOUT 60)
+add_test(NAME compare_interleaved_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_compare_interleaved.sh)
+set_tests_properties(compare_interleaved_script PROPERTIES LABELS scripts TIMEOUT 120)

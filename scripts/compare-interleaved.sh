@@ -1,0 +1,58 @@
+#!/bin/bash
+# Compares two riser binaries on one scene by CPU time, the two runs interleaved in turns
+# of 0.1 s (run-interleaved.sh), so that both see the same phases of this shared machine.
+# Alternating whole runs (compare-bench.sh) leaves each pair minutes of the machine's
+# swings apart; here the same binary against itself measures within about 0.6 %
+# (docs/performance.md). Each round prints both CPU times, their ratio and whether the two
+# particles.csv are the same bytes; the summary, the median ratio and in how many rounds
+# the new binary took less time. The CPU time includes the scene's set-up, which both pay.
+#
+#   scripts/compare-interleaved.sh OLD_RISER NEW_RISER SCENE UNTIL [ROUNDS]
+#   scripts/compare-interleaved.sh /tmp/riser.old build/bin/riser /tmp/gas05_100k.toml 0.12 4
+set -euo pipefail
+source "$(dirname "$0")/bench-awk.sh"
+if [[ $# -lt 4 ]]; then
+  sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'
+  exit 2
+fi
+old=$1 new=$2 scene=$3 until=$4 rounds=${5:-4}
+for bin in "$old" "$new"; do
+  [[ -x $bin ]] || { echo "compare-interleaved: $bin is not an executable" >&2; exit 2; }
+done
+[[ -r $scene ]] || { echo "compare-interleaved: cannot read the scene $scene" >&2; exit 2; }
+[[ $rounds =~ ^[1-9][0-9]*$ ]] || { echo "compare-interleaved: ROUNDS must be a positive integer, not '$rounds'" >&2; exit 2; }
+here=$(dirname "$0")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+# The children's CPU seconds (user + system) from the `times` line a command wrote.
+cpu_seconds() {
+  awk 'NR == 2 {
+    t = 0
+    for (f = 1; f <= 2; ++f) { split($f, p, "m"); sub(/s$/, "", p[2]); t += p[1] * 60 + p[2] }
+    printf "%.3f", t
+  }' "$1"
+}
+run_command() {  # binary, name
+  printf '%q run %q --until %q --out %q >%q 2>&1; s=$?; times >%q; exit $s' \
+    "$1" "$scene" "$until" "$work/$2" "$work/$2.log" "$work/$2.times"
+}
+printf "%-6s %10s %10s %9s %s\n" "round" "old (s)" "new (s)" "new/old" "particles.csv"
+for ((k = 1; k <= rounds; ++k)); do
+  rm -rf "$work/old" "$work/new"
+  # Alternate which one starts, so that neither always has the first turn.
+  if ((k % 2)); then
+    "$here/run-interleaved.sh" 0.1 "$work/a.out" "$work/b.out" "$(run_command "$old" old)" "$(run_command "$new" new)" ||
+      { echo "compare-interleaved: a run failed (round $k):" >&2; cat "$work/old.log" "$work/new.log" >&2; exit 1; }
+  else
+    "$here/run-interleaved.sh" 0.1 "$work/a.out" "$work/b.out" "$(run_command "$new" new)" "$(run_command "$old" old)" ||
+      { echo "compare-interleaved: a run failed (round $k):" >&2; cat "$work/old.log" "$work/new.log" >&2; exit 1; }
+  fi
+  t_old=$(cpu_seconds "$work/old.times") t_new=$(cpu_seconds "$work/new.times")
+  same=different
+  cmp -s "$work/old/particles.csv" "$work/new/particles.csv" && same=same
+  printf "%-6d %10.2f %10.2f %9.4f %s\n" "$k" "$t_old" "$t_new" "$(awk -v a="$t_old" -v b="$t_new" 'BEGIN { print b / a }')" "$same"
+done | tee "$work/rounds.txt"
+awk "$bench_awk_functions"'
+  { list = list " " $4; ++n; faster += $3 < $2 }
+  END { printf "median new/old %.4f over %d rounds; the new binary took less time in %d of %d\n", median(list, n), n, faster, n }
+' "$work/rounds.txt"
