@@ -13,21 +13,45 @@
 # median): a record of the phase each figure was taken in. (Time taken from this virtual
 # machine as a whole slows 10^3 too; the chase does not see it.)
 #
-#   scripts/scaling-ratio.sh [BENCH] [ROUNDS]
+# With --interleaved, the two sizes of each area fraction run at once but in turns of
+# 0.1 s (run-interleaved.sh), so that both see the same phases, not two moments 2 s apart.
+#
+#   scripts/scaling-ratio.sh [--interleaved] [BENCH] [ROUNDS]
 #   scripts/scaling-ratio.sh build/bin/riser_bench 8
 set -euo pipefail
-source "$(dirname "$0")/bench-awk.sh"
+here=$(dirname "$0")
+source "$here/bench-awk.sh"
+interleaved=0
+if [[ ${1:-} == --interleaved ]]; then
+  interleaved=1
+  shift
+fi
 bench=${1:-build/bin/riser_bench} rounds=${2:-8}
 [[ -x $bench ]] || { echo "scaling-ratio: $bench is not an executable (run make build)" >&2; exit 2; }
 [[ $rounds =~ ^[1-9][0-9]*$ ]] || { echo "scaling-ratio: ROUNDS must be a positive integer, not '$rounds'" >&2; exit 2; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
 for ((k = 1; k <= rounds; ++k)); do
   "$bench" --benchmark_filter='BM_RandomLineFetch/16/1/1$' --benchmark_min_time=0.2 2>/dev/null |
     awk -v round="$k" "$bench_awk_functions"'/^BM_RandomLineFetch/ {
       v = time_per_line_ns()
       if (v >= 0) print "chase", round, v
     }'
-  "$bench" --benchmark_filter='BM_GranularGas/(5|30)/(1000|100000)/0/' 2>/dev/null |
-    awk -v round="$k" "$bench_awk_functions"'/^BM_GranularGas/ {
+  if ((interleaved)); then
+    for nu in 5 30; do
+      small=$(printf '%q --benchmark_filter=%q' "$bench" "BM_GranularGas/$nu/1000/0/")
+      large=$(printf '%q --benchmark_filter=%q' "$bench" "BM_GranularGas/$nu/100000/0/")
+      # Alternate which size has the first turn.
+      if ((k % 2)); then
+        "$here/run-interleaved.sh" 0.1 "$work/first" "$work/second" "$small" "$large" >&2
+      else
+        "$here/run-interleaved.sh" 0.1 "$work/first" "$work/second" "$large" "$small" >&2
+      fi
+      cat "$work/first" "$work/second"
+    done
+  else
+    "$bench" --benchmark_filter='BM_GranularGas/(5|30)/(1000|100000)/0/' 2>/dev/null
+  fi | awk -v round="$k" "$bench_awk_functions"'/^BM_GranularGas/ {
       v = collisions_rate()
       if (v >= 0) { split($1, name, "/"); print name[2], name[3], round, v }
     }'
