@@ -143,6 +143,7 @@ void EventDriver::rebuild(double horizon, bool prune) {
   if (counters_.rebuilds % kSortEvery == 0) sort_by_cell();
   f_.resize(n);
   pred_.resize(n);
+  body_.resize(n);
   if (prune) speed_.resize(n);
   cell_of_.resize(n);
   // A pruned step crosses no cells. Its events are the few collisions (the riser's steps
@@ -165,12 +166,9 @@ void EventDriver::rebuild(double horizon, bool prune) {
       f_[i] = Flight{p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], now_, p_.radius[i], -1, cell,
                      static_cast<std::int16_t>(ix), static_cast<std::int16_t>(iy), 0};
       cell_of_[i] = cell;
-      Prediction& q = pred_[i];
-      q.omega = p_.omega[i];
-      q.mass = p_.mass[i];
-      q.inertia = p_.inertia[i];
-      q.last_collision_s = p_.last_collision_s[i];
+      body_[i] = Body{p_.omega[i], p_.mass[i], p_.inertia[i], p_.last_collision_s[i]};
       if (pairs_once) {
+        Prediction& q = pred_[i];
         q.event_time = kNever;
         q.cross_time = kNever;
         q.partner = kNoPartner;
@@ -665,8 +663,8 @@ void EventDriver::prefetch_upcoming() {
 
 // What a bucket's events will read, one dependency deeper per stage (prefetch_upcoming):
 // its first three queue entries, one after the other (a bucket holds one or two); each
-// event's records, listed for the stages after; then for a collision its partner's records
-// and queue entry and the cell heads of its block, then the particles of that block (the
+// event's records, listed for the stages after; then for a collision its partner's records,
+// both bodies and the partner's queue entry and the cell heads of its block, then the particles of that block (the
 // partner's block, which reaches beyond it, is asked for when the collision starts:
 // prefetch_block_at); for a crossing the heads of its old and new cells and of the strip it
 // comes next to and its partner's record (whose collision count tells whether the
@@ -721,6 +719,8 @@ inline void EventDriver::prefetch_cell_heads(int bucket) {
         prefetch(&head_[first + 2]);
       }
       prefetch(&pred_[e.partner]);
+      prefetch(&body_[e.particle]);
+      prefetch(&body_[e.partner]);
       heap_.prefetch_entry(e.partner);
     }
   }
@@ -844,7 +844,7 @@ void EventDriver::collide_pair(int a, int b) {
   const Vec2 r{rx, ry};
   const Vec2 n = r / norm(r);
 
-  Prediction &ca = pred_[a], &cb = pred_[b];
+  Body &ca = body_[a], &cb = body_[b];
   SphereState sa{{fa.vx, fa.vy}, ca.omega, fa.r, ca.mass, ca.inertia};
   SphereState sb{{fb.vx, fb.vy}, cb.omega, fb.r, cb.mass, cb.inertia};
   const double cn = dot(n, sa.v - sb.v);
@@ -883,7 +883,7 @@ void EventDriver::collide_with_wall(int a, int wall) {
     case kWallBottom: n = {0.0, -1.0}; break;
     default: n = {0.0, 1.0}; break;
   }
-  Prediction& ca = pred_[a];
+  Body& ca = body_[a];
   SphereState sa{{fa.vx, fa.vy}, ca.omega, fa.r, ca.mass, ca.inertia};
   const double cn = dot(n, sa.v);
   CollisionParams params = settings_.wall;
@@ -923,8 +923,8 @@ void EventDriver::synchronize(double t) {
       p_.y[i] = f_[i].y;
       p_.vx[i] = f_[i].vx;
       p_.vy[i] = f_[i].vy;
-      p_.omega[i] = pred_[i].omega;
-      p_.last_collision_s[i] = pred_[i].last_collision_s;
+      p_.omega[i] = body_[i].omega;
+      p_.last_collision_s[i] = body_[i].last_collision_s;
     }
   };
   for_each_particle(body);
@@ -979,10 +979,11 @@ void EventDriver::restore(ByteReader& r) {
   const auto saved = r.get_vector<SavedPrediction>("the predictions");
   const int n = static_cast<int>(p_.size());
   pred_.resize(saved.size());
+  body_.resize(saved.size());
   for (std::size_t i = 0; i < saved.size() && static_cast<int>(i) < n; ++i) {
     const SavedPrediction& q = saved[i];
-    pred_[i] = {q.event_time, q.cross_time, q.partner, q.partner_count, q.cross_dir,
-                p_.omega[i], p_.mass[i], p_.inertia[i], p_.last_collision_s[i]};
+    pred_[i] = {q.event_time, q.cross_time, q.partner, q.partner_count, q.cross_dir};
+    body_[i] = {p_.omega[i], p_.mass[i], p_.inertia[i], p_.last_collision_s[i]};
   }
   if (static_cast<int>(f_.size()) != n || static_cast<int>(pred_.size()) != n ||
       static_cast<int>(head_.size()) != grid_.cell_count())

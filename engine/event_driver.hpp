@@ -342,23 +342,27 @@ class EventDriver {
   bool reflects_[4] = {};  // per Side: a wall or an inflow, which reflect particles
   double width_ = 0.0, height_ = 0.0;
   bool periodic_x_ = false, periodic_y_ = false;
-  // What each particle expects next, indexed like ParticleArrays, and what a collision of
-  // it reads besides its flight record: one cache line, because an event reads the
-  // prediction anyway and a collision writes its partner's new one, so the partner's mass
-  // and spin come with it (at N = 10^5 separate arrays cost eight cache misses a
-  // collision). The spin and the last collision time are the driver's during a step and
-  // are written back with the positions.
-  struct alignas(64) Prediction {
+  // What each particle expects next, indexed like ParticleArrays: half a cache line. Every
+  // event reads its prediction, and a crossing (five events in six at area fraction 0.05)
+  // nothing else of the kind, so the predictions take half the memory they would with the
+  // bodies in the same line (1.5-2.3 % less time at N = 10^5, docs/performance.md).
+  struct alignas(32) Prediction {
     double event_time;          // earliest predicted interaction, s
     double cross_time;          // next cell crossing, s
     int partner;                // particle slot, a wall code, or kNoPartner
     std::uint32_t partner_count;  // the partner's collision count when predicted
     std::int32_t cross_dir;     // 0:+x 1:-x 2:+y 3:-y
+  };
+  static_assert(sizeof(Prediction) == 32);
+  // What a collision reads besides the flight records and predictions, which a crossing
+  // never does (the look-ahead asks for both bodies of a collision). The spin and the last
+  // collision time are the driver's during a step and are written back with the positions.
+  struct alignas(32) Body {
     double omega;               // rad/s
     double mass, inertia;       // kg, kg m^2
     double last_collision_s;    // for the collapse remedy
   };
-  static_assert(sizeof(Prediction) == 64);
+  static_assert(sizeof(Body) == 32);
   // What a checkpoint keeps of a prediction; the rest is in the particle arrays, which are
   // synchronised at every step's end.
   struct SavedPrediction {
@@ -368,6 +372,7 @@ class EventDriver {
     std::int32_t cross_dir;
   };
   LargeVector<Prediction> pred_;
+  LargeVector<Body> body_;
 };
 
 }  // namespace riser
