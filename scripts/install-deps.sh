@@ -3,7 +3,7 @@
 # Usage: scripts/install-deps.sh [core|all]   (core: engine + CLI + tests; all: also render/GUI)
 set -euo pipefail
 
-core=(build-essential cmake pkg-config
+core=(build-essential cmake pkg-config procps
       zlib1g-dev liblapack-dev libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev libeigen3-dev
       libgtest-dev libgmock-dev libbenchmark-dev clang
       libvtk9-dev libosmesa6-dev libglew-dev ffmpeg
