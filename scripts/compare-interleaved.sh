@@ -1,14 +1,14 @@
 #!/bin/bash
 # Compares two riser binaries on one scene by CPU time, the two runs interleaved in turns
-# of 0.1 s (run-interleaved.sh), so that both see the same phases of this shared machine.
-# Alternating whole runs (compare-bench.sh) leaves each pair minutes of the machine's
-# swings apart; here the same binary against itself measures within about 0.6 %
-# (docs/performance.md). Each round prints both CPU times, their ratio and whether the two
-# particles.csv are the same bytes; the summary, the median ratio and in how many rounds
-# the new binary took less time. The CPU time includes the scene's set-up, which both pay.
+# of 0.1 s (run-interleaved.sh), so that both see the same phases of this shared machine
+# (alternating whole runs leave each pair minutes of its swings apart). The same binary
+# against itself measured within 2 % a round, 0.5 % over six (docs/performance.md). Each
+# round prints both CPU times (set-up included), their ratio and whether the particles.csv
+# are the same bytes; then the median ratio and how often the new binary took less time.
 #
 #   scripts/compare-interleaved.sh OLD_RISER NEW_RISER SCENE UNTIL [ROUNDS]
-#   scripts/compare-interleaved.sh /tmp/riser.old build/bin/riser /tmp/gas05_100k.toml 0.12 4
+#   scripts/compare-interleaved.sh /tmp/riser.old build/bin/riser \
+#       bench/scenes/gas-0.05-100k.toml 0.12 6
 set -euo pipefail
 source "$(dirname "$0")/bench-awk.sh"
 if [[ $# -lt 4 ]]; then
