@@ -663,16 +663,16 @@ void EventDriver::prefetch_upcoming() {
 
 // What a bucket's events will read, one dependency deeper per stage (prefetch_upcoming):
 // its first three queue entries, one after the other (a bucket holds one or two); each
-// event's records, listed for the stages after; then for a collision its partner's records,
-// both bodies and the partner's queue entry and the cell heads of its block, then the particles of that block (the
-// partner's block, which reaches beyond it, is asked for when the collision starts:
-// prefetch_block_at); for a crossing the heads of its old and new cells and of the strip it
-// comes next to and its partner's record (whose collision count tells whether the
-// prediction still holds), then the cells' first particles. A wall event counts as its own
-// partner and an empty cell as particle 0, selected without a branch: those are coin
-// tosses, and a wasted prefetch costs less than a mispredicted guess. (Crossing or
-// collision is a coin toss too, but asking for both kinds' lines and selecting by mask
-// was 8 % slower than the branch.)
+// event's records, listed for the stages after; then for a collision its partner's
+// records, both bodies, the partner's queue entry and the cell heads of its block, then
+// the particles of that block (the partner's block, which reaches beyond it, is asked for
+// when the collision starts: prefetch_block_at); for a crossing the heads of its old and
+// new cells and of the strip it comes next to and its partner's record (whose collision
+// count tells whether the prediction still holds), then the cells' first particles. A
+// wall event counts as its own partner and an empty cell as particle 0, selected without
+// a branch: those are coin tosses, and a wasted prefetch costs less than a mispredicted
+// guess. (Crossing or collision is a coin toss too, but asking for both kinds' lines and
+// selecting by mask was 8 % slower than the branch.)
 inline bool EventDriver::partner_collided_since(int i) const {
   const Prediction& q = pred_[i];
   return q.partner >= 0 && f_[q.partner].count != q.partner_count;
