@@ -102,6 +102,9 @@ TEST(Gui, PauseStepResumeReset) {
   EXPECT_EQ(w.runner()->wait_until(2, 5s).steps, 2u);
   QTest::mouseClick(button(w, "Play"), Qt::LeftButton);
   EXPECT_TRUE(process_until([&] { return w.runner()->status().steps > 20; }, 20s));
+  // The label follows the runner's status at each refresh, and play() reaches the runner
+  // through its queue: a refresh in between shows "Play" again for one tick (seen in CI).
+  ASSERT_TRUE(process_until([&] { return button(w, "Pause") != nullptr; }, 5s));
   QTest::mouseClick(button(w, "Pause"), Qt::LeftButton);
   ASSERT_TRUE(process_until([&] { return !w.runner()->status().running; }, 5s));
   const std::uint64_t paused_at = w.runner()->status().steps;
