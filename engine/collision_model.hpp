@@ -11,6 +11,9 @@ struct CollisionParams {
   double mu = 0.0;     // friction coefficient, >= 0
   double beta0 = 0.0;  // tangential restitution for sticking, [-1, 1]
   bool operator==(const CollisionParams&) const = default;
+  // Already what the collapse remedy makes a collision: elastic, and without friction
+  // (beta0 acts only through friction).
+  bool elastic_and_smooth() const { return e == 1.0 && mu == 0.0; }
 };
 
 // The kinematic state of one sphere at the instant of contact.

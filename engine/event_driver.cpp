@@ -849,7 +849,9 @@ void EventDriver::collide_pair(int a, int b) {
   SphereState sb{{fb.vx, fb.vy}, cb.omega, fb.r, cb.mass, cb.inertia};
   const double cn = dot(n, sa.v - sb.v);
   CollisionParams params = settings_.particle;
-  if (settings_.remedy.makes_elastic(now_, ca.last_collision_s, cb.last_collision_s, cn)) {
+  // An elastic, smooth collision needs no remedy, and is not counted as remedied.
+  if (!params.elastic_and_smooth() &&
+      settings_.remedy.makes_elastic(now_, ca.last_collision_s, cb.last_collision_s, cn)) {
     params = CollisionParams{1.0, 0.0, 0.0};
     ++counters_.collapse_remedies;
   }
@@ -887,7 +889,8 @@ void EventDriver::collide_with_wall(int a, int wall) {
   SphereState sa{{fa.vx, fa.vy}, ca.omega, fa.r, ca.mass, ca.inertia};
   const double cn = dot(n, sa.v);
   CollisionParams params = settings_.wall;
-  if (settings_.remedy.makes_elastic(now_, ca.last_collision_s, ca.last_collision_s, cn)) {
+  if (!params.elastic_and_smooth() &&
+      settings_.remedy.makes_elastic(now_, ca.last_collision_s, ca.last_collision_s, cn)) {
     params = CollisionParams{1.0, 0.0, 0.0};
     ++counters_.collapse_remedies;
   }

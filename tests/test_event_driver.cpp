@@ -392,6 +392,27 @@ TEST(EventDriver, NormalSpeedRemedyMakesSlowCollisionsElastic) {
   EXPECT_GT(sim.event_counters().collapse_remedies, 0u);
 }
 
+// A collision that is already elastic and smooth is what the remedy would make it: left as
+// it is, and not counted, even with a tc longer than the whole run (before, an elastic gas
+// reported collisions "made elastic by the collapse remedy").
+TEST(EventDriver, ElasticSmoothCollisionsAreNotCountedAsRemedied) {
+  Scene s = test::walled_box(0.01, 0.01);
+  test::random_gas(s, 0.3, 0.5);
+  s.particle_collision = s.wall_collision = {1.0, 0.0, 0.0};
+  s.remedy.model = CollapseModel::tc;
+  s.remedy.tc_s = 1.0;
+  Simulation sim(s);
+  for (int k = 0; k < 20; ++k) sim.step();
+  EXPECT_GT(sim.event_counters().collisions_pp, 1000u);
+  EXPECT_GT(sim.event_counters().collisions_pw, 10u);
+  EXPECT_EQ(sim.event_counters().collapse_remedies, 0u);
+  // With friction the same tc remedies nearly every collision after each particle's first.
+  s.particle_collision = s.wall_collision = {1.0, 0.3, 0.0};
+  Simulation rough(s);
+  for (int k = 0; k < 20; ++k) rough.step();
+  EXPECT_GT(rough.event_counters().collapse_remedies, rough.event_counters().collisions_pp / 2);
+}
+
 TEST(EventDriver, SmoothScenesLeaveSpinsAlone) {
   Scene s = test::walled_box(0.01, 0.01);
   test::random_gas(s, 0.3, 0.5);
