@@ -95,7 +95,13 @@ std::shared_ptr<const Snapshot> LiveRunner::latest() const {
 
 RunnerStatus LiveRunner::status() const {
   std::lock_guard lock(mutex_);
-  return status_;
+  return status_locked();
+}
+
+RunnerStatus LiveRunner::status_locked() const {
+  RunnerStatus s = status_;
+  s.commands_pending = done_ < posted_;
+  return s;
 }
 
 RunnerStatus LiveRunner::wait_until(std::uint64_t steps, std::chrono::milliseconds timeout) const {
@@ -104,7 +110,7 @@ RunnerStatus LiveRunner::wait_until(std::uint64_t steps, std::chrono::millisecon
   changed_.wait_for(lock, timeout, [&] {
     return (done_ >= posted && status_.steps >= steps) || !status_.error.empty();
   });
-  return status_;
+  return status_locked();
 }
 
 void LiveRunner::publish(bool force) {

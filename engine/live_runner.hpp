@@ -33,6 +33,9 @@ struct RunnerStatus {
   std::uint64_t parameters_step = 0;
   std::string error;          // why the run stopped, if a step failed
   std::uint64_t snapshot_serial = 0;
+  // Commands were posted that this status does not show yet (the engine applies them at
+  // the next step boundary, and reports after that step): `running` may still be old.
+  bool commands_pending = false;
 };
 
 class LiveRunner {
@@ -69,6 +72,7 @@ class LiveRunner {
   void post(Command c);
   void run();
   void publish(bool force);
+  RunnerStatus status_locked() const;  // status() with mutex_ held
 
   Scene scene_;  // the scene of the last load (engine thread only after construction)
   std::unique_ptr<Simulation> sim_;

@@ -101,10 +101,12 @@ TEST(Gui, PauseStepResumeReset) {
   QTest::mouseClick(button(w, "Step"), Qt::LeftButton);
   EXPECT_EQ(w.runner()->wait_until(2, 5s).steps, 2u);
   QTest::mouseClick(button(w, "Play"), Qt::LeftButton);
+  // A refresh before the runner has applied Play and reported a step keeps the label the
+  // click gave it (it used to follow the runner's old status back to "Play" for a tick).
+  w.refresh_from_engine();
+  EXPECT_NE(button(w, "Pause"), nullptr);
   EXPECT_TRUE(process_until([&] { return w.runner()->status().steps > 20; }, 20s));
-  // The label follows the runner's status at each refresh, and play() reaches the runner
-  // through its queue: a refresh in between shows "Play" again for one tick (seen in CI).
-  ASSERT_TRUE(process_until([&] { return button(w, "Pause") != nullptr; }, 5s));
+  ASSERT_NE(button(w, "Pause"), nullptr);
   QTest::mouseClick(button(w, "Pause"), Qt::LeftButton);
   ASSERT_TRUE(process_until([&] { return !w.runner()->status().running; }, 5s));
   const std::uint64_t paused_at = w.runner()->status().steps;

@@ -46,6 +46,24 @@ TEST(LiveRunner, ParametersReachTheEngineByTheNextStep) {
   EXPECT_TRUE(runner.latest()->parameters.magnus_lift);
 }
 
+// A window that shows the state must not take the status of the last step for it while a
+// command is on its way (a Play button showed "Play" again for a tick after Play).
+TEST(LiveRunner, StatusSaysWhenCommandsAreStillOnTheirWay) {
+  LiveRunner runner(mini_riser());
+  runner.play();
+  const RunnerStatus playing = runner.wait_until(3, 10s);
+  ASSERT_TRUE(playing.running);
+  EXPECT_FALSE(playing.commands_pending);
+  runner.pause();
+  // The engine is most likely inside a step, and applies the pause at its end; whenever
+  // this call comes, a status that says nothing is pending shows the pause.
+  const RunnerStatus on_its_way = runner.status();
+  EXPECT_TRUE(on_its_way.commands_pending || !on_its_way.running);
+  const RunnerStatus applied = runner.wait_until(0, 5s);
+  EXPECT_FALSE(applied.commands_pending);
+  EXPECT_FALSE(applied.running);
+}
+
 TEST(LiveRunner, PauseStepResumeAndReset) {
   LiveRunner runner(mini_riser());
   runner.step_once();

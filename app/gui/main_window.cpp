@@ -177,7 +177,7 @@ QWidget* MainWindow::build_controls() {
   rl->addWidget(reset_button_);
   rl->addWidget(speed_);
   connect(play_button_, &QPushButton::clicked, this, [this] {
-    if (runner_ && runner_->status().running) pause(); else play();
+    if (playing_) pause(); else play();
   });
   connect(step_button_, &QPushButton::clicked, this, [this] {
     if (runner_) runner_->step_once();
@@ -307,20 +307,25 @@ bool MainWindow::open_scene(const std::filesystem::path& file, const std::vector
                                                                          : scene_.statistics.profile_heights_m.front());
   drawn_serial_ = 0;
   stopped_reported_ = false;
-  play_button_->setText("Play");
+  show_playing(false);
   return true;
 }
 
 void MainWindow::play() {
   if (!runner_) return;
   runner_->play();
-  play_button_->setText("Pause");
+  show_playing(true);
 }
 
 void MainWindow::pause() {
   if (!runner_) return;
   runner_->pause();
-  play_button_->setText("Play");
+  show_playing(false);
+}
+
+void MainWindow::show_playing(bool playing) {
+  playing_ = playing;
+  play_button_->setText(playing ? "Pause" : "Play");
 }
 
 void MainWindow::set_live(const Simulation::LiveParameters& p) {
@@ -383,12 +388,15 @@ void MainWindow::refresh_from_engine() {
   worst_stall_ms_ = std::max(worst_stall_ms_ * 0.97, gap);
   if (!runner_) return;
   const RunnerStatus st = runner_->status();
+  // Until the runner has applied every command, its `running` can be the old state: a
+  // Play on its way would show "Play" and "(paused)" again for a tick.
+  if (!st.commands_pending) show_playing(st.running);
   status_->setText(QString::fromStdString(
       fmt::format("t = {:.3f} s   {:.3g} sim-s/s   {} particles   last step {:.2f} ms{}{}", st.time_s, st.rate,
-                  st.particles, st.last_step_ms, st.running ? "" : "   (paused)",
+                  st.particles, st.last_step_ms, playing_ ? "" : "   (paused)",
                   st.error.empty() ? "" : "   STOPPED: " + st.error)));
-  play_button_->setText(st.running ? "Pause" : "Play");
-  if (!st.running && !stopped_reported_ && st.steps > 0 && on_stopped && st.snapshot_serial == drawn_serial_) {
+  if (!st.commands_pending && !st.running && !stopped_reported_ && st.steps > 0 && on_stopped &&
+      st.snapshot_serial == drawn_serial_) {
     stopped_reported_ = true;
     on_stopped();
     return;

@@ -45,6 +45,8 @@ class MainWindow : public QMainWindow {
   LiveRunner* runner() const { return runner_.get(); }
   void play();
   void pause();
+  // What the timer does: the newest snapshot drawn, the status and the controls updated.
+  void refresh_from_engine();
   // Renders the newest snapshot now and saves the window's picture.
   bool save_picture(const QString& file);
   // The VTK view's latest picture alone (deterministic for a given run: the image baseline).
@@ -67,7 +69,6 @@ class MainWindow : public QMainWindow {
  private:
   void build_ui();
   QWidget* build_controls();
-  void refresh_from_engine();  // the timer: draw the newest snapshot, update the status
   void controls_from_parameters(const Simulation::LiveParameters& p);
   Simulation::LiveParameters parameters_from_controls() const;
   void view_options_changed();
@@ -90,6 +91,10 @@ class MainWindow : public QMainWindow {
   QTimer* timer_ = nullptr;
   std::uint64_t drawn_serial_ = 0;
   bool stopped_reported_ = false;
+  // Whether the run plays, as last asked for or, once the runner has applied every
+  // command, as it reports: the Play/Pause button shows this.
+  bool playing_ = false;
+  void show_playing(bool playing);
 
   // Controls.
   QListWidget* preset_list_ = nullptr;
