@@ -112,6 +112,14 @@ TEST(Gui, PauseStepResumeReset) {
   const std::uint64_t paused_at = w.runner()->status().steps;
   process_until([] { return false; }, 100ms);
   EXPECT_EQ(w.runner()->status().steps, paused_at);
+  // Step while playing pauses after one step: the button says "Play" at once.
+  QTest::mouseClick(button(w, "Play"), Qt::LeftButton);
+  ASSERT_TRUE(process_until([&] { return w.runner()->status().steps > paused_at + 5; }, 20s));
+  QTest::mouseClick(button(w, "Step"), Qt::LeftButton);
+  w.refresh_from_engine();
+  EXPECT_NE(button(w, "Play"), nullptr);
+  ASSERT_TRUE(process_until([&] { return !w.runner()->status().running; }, 5s));
+  EXPECT_NE(button(w, "Play"), nullptr);
   QTest::mouseClick(button(w, "Reset"), Qt::LeftButton);
   EXPECT_EQ(w.runner()->wait_until(0, 5s).steps, 0u);
   EXPECT_DOUBLE_EQ(w.runner()->status().time_s, 0.0);

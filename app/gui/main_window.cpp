@@ -179,12 +179,16 @@ QWidget* MainWindow::build_controls() {
   connect(play_button_, &QPushButton::clicked, this, [this] {
     if (playing_) pause(); else play();
   });
+  // Step and Reset leave the run paused, and the button says so at once.
   connect(step_button_, &QPushButton::clicked, this, [this] {
-    if (runner_) runner_->step_once();
+    if (!runner_) return;
+    runner_->step_once();
+    show_playing(false);
   });
   connect(reset_button_, &QPushButton::clicked, this, [this] {
     if (!runner_) return;
     runner_->reset();
+    show_playing(false);
     plots_->clear();
     stopped_reported_ = false;
   });
