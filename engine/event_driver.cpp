@@ -831,6 +831,14 @@ void EventDriver::handle_interaction(int i) {
   }
 }
 
+CollisionParams EventDriver::remedied(const CollisionParams& params, double last_a, double last_b, double cn) {
+  // An elastic, smooth collision is already what the remedy would make it: left as it is,
+  // and not counted as remedied.
+  if (params.elastic_and_smooth() || !settings_.remedy.makes_elastic(now_, last_a, last_b, cn)) return params;
+  ++counters_.collapse_remedies;
+  return CollisionParams{1.0, 0.0, 0.0};
+}
+
 void EventDriver::collide_pair(int a, int b) {
   bring_to(a, now_);
   bring_to(b, now_);
@@ -848,13 +856,7 @@ void EventDriver::collide_pair(int a, int b) {
   SphereState sa{{fa.vx, fa.vy}, ca.omega, fa.r, ca.mass, ca.inertia};
   SphereState sb{{fb.vx, fb.vy}, cb.omega, fb.r, cb.mass, cb.inertia};
   const double cn = dot(n, sa.v - sb.v);
-  CollisionParams params = settings_.particle;
-  // An elastic, smooth collision needs no remedy, and is not counted as remedied.
-  if (!params.elastic_and_smooth() &&
-      settings_.remedy.makes_elastic(now_, ca.last_collision_s, cb.last_collision_s, cn)) {
-    params = CollisionParams{1.0, 0.0, 0.0};
-    ++counters_.collapse_remedies;
-  }
+  const CollisionParams params = remedied(settings_.particle, ca.last_collision_s, cb.last_collision_s, cn);
   if (settings_.spin) {
     collide_spheres(sa, sb, n, params);
   } else {
@@ -888,12 +890,7 @@ void EventDriver::collide_with_wall(int a, int wall) {
   Body& ca = body_[a];
   SphereState sa{{fa.vx, fa.vy}, ca.omega, fa.r, ca.mass, ca.inertia};
   const double cn = dot(n, sa.v);
-  CollisionParams params = settings_.wall;
-  if (!params.elastic_and_smooth() &&
-      settings_.remedy.makes_elastic(now_, ca.last_collision_s, ca.last_collision_s, cn)) {
-    params = CollisionParams{1.0, 0.0, 0.0};
-    ++counters_.collapse_remedies;
-  }
+  const CollisionParams params = remedied(settings_.wall, ca.last_collision_s, ca.last_collision_s, cn);
   if (settings_.spin) {
     collide_wall(sa, n, params);
   } else {

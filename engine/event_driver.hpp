@@ -237,6 +237,9 @@ class EventDriver {
   }
   void handle_interaction(int i);
   void collide_pair(int a, int b);
+  // The parameters of a collision at now_ whose partners last collided at last_a and
+  // last_b, approaching at cn: elastic when the collapse remedy says so (and counted).
+  CollisionParams remedied(const CollisionParams& params, double last_a, double last_b, double cn);
   void collide_with_wall(int a, int wall);
   [[noreturn]] void fail(const std::string& why, int particle) const;
 

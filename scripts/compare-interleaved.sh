@@ -40,19 +40,17 @@ printf "%-6s %10s %10s %9s %s\n" "round" "old (s)" "new (s)" "new/old" "particle
 for ((k = 1; k <= rounds; ++k)); do
   rm -rf "$work/old" "$work/new"
   # Alternate which one starts, so that neither always has the first turn.
-  if ((k % 2)); then
-    "$here/run-interleaved.sh" 0.1 "$work/a.out" "$work/b.out" "$(run_command "$old" old)" "$(run_command "$new" new)" ||
-      { echo "compare-interleaved: a run failed (round $k):" >&2; cat "$work/old.log" "$work/new.log" >&2; exit 1; }
-  else
-    "$here/run-interleaved.sh" 0.1 "$work/a.out" "$work/b.out" "$(run_command "$new" new)" "$(run_command "$old" old)" ||
-      { echo "compare-interleaved: a run failed (round $k):" >&2; cat "$work/old.log" "$work/new.log" >&2; exit 1; }
-  fi
+  first=old second=new
+  ((k % 2)) || { first=new second=old; }
+  "$here/run-interleaved.sh" 0.1 "$work/a.out" "$work/b.out" \
+    "$(run_command "${!first}" "$first")" "$(run_command "${!second}" "$second")" ||
+    { echo "compare-interleaved: a run failed (round $k):" >&2; cat "$work/old.log" "$work/new.log" >&2; exit 1; }
   t_old=$(cpu_seconds "$work/old.times") t_new=$(cpu_seconds "$work/new.times")
   same=different
   cmp -s "$work/old/particles.csv" "$work/new/particles.csv" && same=same
   printf "%-6d %10.2f %10.2f %9.4f %s\n" "$k" "$t_old" "$t_new" "$(awk -v a="$t_old" -v b="$t_new" 'BEGIN { print b / a }')" "$same"
 done | tee "$work/rounds.txt"
 awk "$bench_awk_functions"'
-  { list = list " " $4; ++n; faster += $3 < $2 }
+  { list = list " " $4; ++n; faster += $4 < 1 }
   END { printf "median new/old %.4f over %d rounds; the new binary took less time in %d of %d\n", median(list, n), n, faster, n }
 ' "$work/rounds.txt"

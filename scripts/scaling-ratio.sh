@@ -42,11 +42,9 @@ for ((k = 1; k <= rounds; ++k)); do
       small=$(printf '%q --benchmark_filter=%q' "$bench" "BM_GranularGas/$nu/1000/0/")
       large=$(printf '%q --benchmark_filter=%q' "$bench" "BM_GranularGas/$nu/100000/0/")
       # Alternate which size has the first turn.
-      if ((k % 2)); then
-        "$here/run-interleaved.sh" 0.1 "$work/first" "$work/second" "$small" "$large" >&2
-      else
-        "$here/run-interleaved.sh" 0.1 "$work/first" "$work/second" "$large" "$small" >&2
-      fi
+      first=small second=large
+      ((k % 2)) || { first=large second=small; }
+      "$here/run-interleaved.sh" 0.1 "$work/first" "$work/second" "${!first}" "${!second}" >&2
       cat "$work/first" "$work/second"
     done
   else
