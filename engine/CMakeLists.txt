@@ -8,6 +8,7 @@ add_library(riser_engine STATIC
   cell_grid.cpp
   clusters.cpp
   collision_model.cpp
+  count_dispersion.cpp
   coupling.cpp
   diagnostics.cpp
   domain.cpp

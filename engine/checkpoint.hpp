@@ -15,7 +15,7 @@
 
 namespace riser {
 
-inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: the pressure-correction factor
+inline constexpr std::uint32_t kCheckpointVersion = 3;  // 2: the pressure-correction factor; 3: count_dispersion
 
 // What a resumed run needs to rebuild its scene: the scene file's text, where it was (for
 // messages and relative paths) and the overrides it was run with.

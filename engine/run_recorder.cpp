@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/atomic_file.hpp"
+#include "engine/count_dispersion.hpp"
 #include "engine/diagnostics.hpp"
 #include "engine/version.hpp"
 
@@ -178,6 +179,9 @@ RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir
       "collisions_pw,collapse_remedies,particles_removed,particles_fed";
   if (sim.gas()) timeseries_ += ",pressure_drop_pa,solids_fraction,solids_holdup_kg_m,gas_solver_residual";
   if (sim.gas()) timeseries_ += ",mass_flux_out_kg_m2_s";
+  // Without a gas grid there are no clusters to find (MODEL.md 8); the counts' dispersion
+  // measures clustering instead (count_dispersion.hpp).
+  if (!sim.gas()) timeseries_ += ",count_dispersion";
   if (sim.gas() && s.statistics.enabled) {
     timeseries_ += ",clusters";
     for (int b = 0; b < kAxialBands; ++b) timeseries_ += fmt::format(",solids_fraction_band{}", b);
@@ -268,6 +272,12 @@ void RunRecorder::record_row(const Simulation& sim) {
                              em.translational_j, em.rotational_j, em.temperature_m2_s2,
                              em.momentum.x, em.momentum.y, c.collisions_pp, c.collisions_pw,
                              c.collapse_remedies, sim.particles_removed(), sim.particles_fed());
+  if (!sim.gas()) {
+    const Scene& s = sim.scene();
+    timeseries_ += fmt::format(",{}", count_dispersion(sim.particles(), s.domain.width, s.domain.height,
+                                                       kDispersionCellDiameters * s.particles.diameter_m)
+                                          .index);
+  }
   if (const GasSolver* gas = sim.gas()) {
     const Scene& s = sim.scene();
     const auto probes = s.output.pressure_probes.value_or(

@@ -14,6 +14,7 @@ struct ColorEntry {
 constexpr ColorEntry kColors[] = {
     {ParticleColor::vertical_velocity, "vertical_velocity", "particle v_y (m/s)"},
     {ParticleColor::speed, "speed", "particle speed (m/s)"},
+    {ParticleColor::relative_speed, "relative_speed", "speed / rms speed"},
     {ParticleColor::spin, "spin", "particle spin (rad/s)"},
     {ParticleColor::id, "id", "particle id"},
 };
@@ -69,7 +70,12 @@ std::string name_of(FieldKind f) {
 }
 std::string particle_color_names() {
   std::string out;
-  for (const auto& e : kColors) out += (out.empty() ? "" : ", ") + std::string(e.name);
+  for (const std::string& name : particle_color_list()) out += (out.empty() ? "" : ", ") + name;
+  return out;
+}
+std::vector<std::string> particle_color_list() {
+  std::vector<std::string> out;
+  for (const auto& e : kColors) out.emplace_back(e.name);
   return out;
 }
 std::string field_names() {
@@ -90,10 +96,17 @@ std::string label_of(FieldKind f) {
 
 std::vector<double> particle_values(const Snapshot& s, ParticleColor c) {
   std::vector<double> out(s.particles());
+  double inverse_rms = 0.0;
+  if (c == ParticleColor::relative_speed) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < out.size(); ++i) sum += s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i];
+    inverse_rms = sum > 0.0 ? std::sqrt(static_cast<double>(out.size()) / sum) : 0.0;
+  }
   for (std::size_t i = 0; i < out.size(); ++i) {
     switch (c) {
       case ParticleColor::vertical_velocity: out[i] = s.vy[i]; break;
       case ParticleColor::speed: out[i] = std::hypot(s.vx[i], s.vy[i]); break;
+      case ParticleColor::relative_speed: out[i] = std::hypot(s.vx[i], s.vy[i]) * inverse_rms; break;
       case ParticleColor::spin: out[i] = s.omega[i]; break;
       case ParticleColor::id: out[i] = static_cast<double>(s.id[i]); break;
     }
@@ -124,6 +137,8 @@ Range particle_range(const Snapshot& s, ParticleColor c) {
     // Half the gas velocity: clusters falling at ~1 m/s stand out against the rising flow.
     case ParticleColor::vertical_velocity: return symmetric(0.5 * velocity_scale(s));
     case ParticleColor::speed: return {0.0, velocity_scale(s)};
+    // Twice the rms speed holds all but a few percent of a Maxwellian gas (2-D: exp(-4)).
+    case ParticleColor::relative_speed: return {0.0, 2.0};
     // Spin of a particle rolling at the velocity scale: omega = 2 v / d.
     case ParticleColor::spin: {
       const double r = s.radius.empty() ? 2.5e-4 : s.radius.front();

@@ -11,15 +11,18 @@
 
 namespace riser::render {
 
-enum class ParticleColor { vertical_velocity, speed, spin, id };
+// relative_speed: speed over the frame's rms speed, for gases that cool (a cluster is
+// colder than the space around it at every temperature).
+enum class ParticleColor { vertical_velocity, speed, relative_speed, spin, id };
 enum class FieldKind { none, solids_fraction, gas_speed, gas_u, gas_v, pressure, vorticity };
 
 std::optional<ParticleColor> particle_color_from_name(std::string_view name);
 std::optional<FieldKind> field_from_name(std::string_view name);
 std::string name_of(ParticleColor c);
 std::string name_of(FieldKind f);
-// "vertical_velocity, speed, spin, id", for error messages and help.
+// "vertical_velocity, speed, relative_speed, spin, id", for error messages and help.
 std::string particle_color_names();
+std::vector<std::string> particle_color_list();  // the same names, in order (the GUI's menu)
 std::string field_names();
 
 std::string label_of(ParticleColor c);  // with units, for the scalar bar

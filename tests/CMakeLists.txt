@@ -9,6 +9,7 @@ add_executable(engine_tests
   test_clusters.cpp
   test_collision_model.cpp
   test_collision_time.cpp
+  test_count_dispersion.cpp
   test_coupling.cpp
   test_dense_bed.cpp
   test_event_driver.cpp

@@ -114,9 +114,29 @@ TEST(Render, FieldsAndColoursEachDrawSomethingDifferent) {
   for (FieldKind f : {FieldKind::none, FieldKind::gas_speed, FieldKind::gas_u, FieldKind::gas_v, FieldKind::pressure,
                       FieldKind::vorticity})
     EXPECT_GT(image_difference(draw(f, ParticleColor::vertical_velocity, false), reference), 0.0) << name_of(f);
-  for (ParticleColor c : {ParticleColor::speed, ParticleColor::spin, ParticleColor::id})
+  for (ParticleColor c : {ParticleColor::speed, ParticleColor::relative_speed, ParticleColor::spin, ParticleColor::id})
     EXPECT_GT(image_difference(draw(FieldKind::solids_fraction, c, false), reference), 0.0) << name_of(c);
   EXPECT_GT(image_difference(draw(FieldKind::solids_fraction, ParticleColor::vertical_velocity, true), reference), 0.0);
+}
+
+TEST(Render, RelativeSpeedIsTheSpeedOverTheFramesRmsSpeed) {
+  Snapshot s;
+  s.vx = {3.0, 0.0, 0.0};
+  s.vy = {4.0, 0.0, 0.0};  // speeds 5, 0, 0: rms 5 / sqrt(3)
+  s.x = s.y = s.omega = s.radius = {0.0, 0.0, 0.0};
+  s.id = {0, 1, 2};
+  const std::vector<double> v = particle_values(s, ParticleColor::relative_speed);
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_NEAR(v[0], std::sqrt(3.0), 1e-12);
+  EXPECT_EQ(v[1], 0.0);
+  // The same for a gas a thousand times colder: the colours do not fade as it cools.
+  for (double& c : s.vx) c *= 1e-3;
+  for (double& c : s.vy) c *= 1e-3;
+  EXPECT_NEAR(particle_values(s, ParticleColor::relative_speed)[0], std::sqrt(3.0), 1e-12);
+  s.vx = s.vy = {0.0, 0.0, 0.0};  // at rest: all zero, not a division by zero
+  EXPECT_EQ(particle_values(s, ParticleColor::relative_speed)[0], 0.0);
+  EXPECT_EQ(particle_range(s, ParticleColor::relative_speed).high, 2.0);
+  EXPECT_NE(particle_color_names().find("relative_speed"), std::string::npos);
 }
 
 TEST(Render, FollowTheDensestRegion) {

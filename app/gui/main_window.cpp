@@ -244,7 +244,7 @@ QWidget* MainWindow::build_controls() {
   for (const char* f : {"solids_fraction", "gas_speed", "gas_u", "gas_v", "pressure", "vorticity", "none"})
     field_->addItem(f);
   color_ = new QComboBox;
-  for (const char* c : {"vertical_velocity", "speed", "spin", "id"}) color_->addItem(c);
+  for (const std::string& c : render::particle_color_list()) color_->addItem(QString::fromStdString(c));
   arrows_ = new QCheckBox("gas velocity arrows");
   follow_ = new QCheckBox("follow the densest region");
   follow_->setChecked(true);
