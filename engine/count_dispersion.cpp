@@ -6,16 +6,17 @@
 
 namespace riser {
 
-CountDispersion count_dispersion(const ParticleArrays& p, double width_m, double height_m, double cell_side_m) {
+CountDispersion count_dispersion(const std::vector<double>& x, const std::vector<double>& y, double width_m,
+                                 double height_m, double cell_side_m) {
   CountDispersion out;
   out.nx = std::max(1, static_cast<int>(std::lround(width_m / cell_side_m)));
   out.ny = std::max(1, static_cast<int>(std::lround(height_m / cell_side_m)));
   std::vector<double> counts(static_cast<std::size_t>(out.nx) * static_cast<std::size_t>(out.ny), 0.0);
   double counted = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!(p.x[i] >= 0.0 && p.x[i] <= width_m && p.y[i] >= 0.0 && p.y[i] <= height_m)) continue;
-    const int ix = std::min(out.nx - 1, static_cast<int>(p.x[i] / width_m * out.nx));
-    const int iy = std::min(out.ny - 1, static_cast<int>(p.y[i] / height_m * out.ny));
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!(x[i] >= 0.0 && x[i] <= width_m && y[i] >= 0.0 && y[i] <= height_m)) continue;
+    const int ix = std::min(out.nx - 1, static_cast<int>(x[i] / width_m * out.nx));
+    const int iy = std::min(out.ny - 1, static_cast<int>(y[i] / height_m * out.ny));
     counts[static_cast<std::size_t>(iy) * static_cast<std::size_t>(out.nx) + static_cast<std::size_t>(ix)] += 1.0;
     counted += 1.0;
   }

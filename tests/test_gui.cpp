@@ -17,6 +17,7 @@
 #include <QTest>
 #include <vtkImageData.h>
 
+#include "app/gui/live_plots.hpp"
 #include "app/gui/main_window.hpp"
 #include "engine/scene_loader.hpp"
 #include "render/image_io.hpp"
@@ -191,6 +192,25 @@ TEST(Gui, DragAndWheelMoveAndZoomTheMagnifiedWindow) {
   QApplication::sendEvent(view, &wheel);
   process_until([] { return false; }, 500ms);
   EXPECT_NE(a, w.view_image());
+}
+
+TEST(Gui, AGranularGasPlotsItsTemperatureAndClustering) {
+  // Without a gas the riser's profile and hold-up say nothing: the plots switch to the
+  // cooling (Haff) and the counts' dispersion, which rises as clusters form.
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(w.open_preset("riser-section"));
+  QTest::mouseClick(button(w, "Step"), Qt::LeftButton);
+  ASSERT_TRUE(process_until([&] { w.refresh_from_engine(); return w.plots()->profile_samples() > 0; }, 10s));
+  EXPECT_FALSE(w.plots()->showing_granular_gas());
+  ASSERT_TRUE(w.open_preset("granular-gas-clusters"));
+  w.runner()->set_stop_time(0.3);
+  w.play();
+  ASSERT_TRUE(process_until([&] { return !w.runner()->status().running && w.runner()->status().steps == 300; }, 60s));
+  ASSERT_TRUE(process_until([&] { w.refresh_from_engine(); return w.plots()->latest_dispersion() > 1.5; }, 5s))
+      << "count dispersion at t = 0.3 s: " << w.plots()->latest_dispersion() << " (2.3 in riser run)";
+  EXPECT_TRUE(w.plots()->showing_granular_gas());
+  EXPECT_GE(w.plots()->temperature_points(), 2);
 }
 
 TEST(Gui, ClosingDuringARunStopsCleanly) {

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/count_dispersion.hpp"
+
 #include <QChart>
 #include <QChartView>
 #include <QLineSeries>
+#include <QLogValueAxis>
 #include <QValueAxis>
 #include <QVBoxLayout>
 
@@ -61,11 +64,90 @@ LivePlots::LivePlots(QWidget* parent) : QWidget(parent) {
   pressure_->attachAxis(time_axis_);
   pressure_->attachAxis(pressure_axis_);
 
+  // Without a gas: Haff's law is a straight line on log axes at late times, and the
+  // dispersion's rise is the clustering instability.
+  temperature_chart_ = new QChart;
+  temperature_chart_->setTitle(QString("granular temperature <|v - <v>|^2> / 2").toHtmlEscaped());
+  temperature_ = new QLineSeries;
+  temperature_->setName("T (m^2/s^2)");
+  temperature_chart_->addSeries(temperature_);
+  granular_time_ = new QValueAxis;
+  granular_time_->setTitleText("t (s)");
+  temperature_axis_ = new QLogValueAxis;
+  temperature_axis_->setLabelFormat("%.0e");
+  temperature_chart_->addAxis(granular_time_, Qt::AlignBottom);
+  temperature_chart_->addAxis(temperature_axis_, Qt::AlignLeft);
+  temperature_->attachAxis(granular_time_);
+  temperature_->attachAxis(temperature_axis_);
+
+  dispersion_chart_ = new QChart;
+  dispersion_chart_->setTitle("clustering: count dispersion in cells of 10 d");
+  dispersion_ = new QLineSeries;
+  dispersion_->setName("var(N) / mean(N)  (1: random scatter)");
+  dispersion_chart_->addSeries(dispersion_);
+  dispersion_time_ = new QValueAxis;
+  dispersion_time_->setTitleText("t (s)");
+  dispersion_axis_ = new QValueAxis;
+  dispersion_axis_->setLabelFormat("%.3g");
+  dispersion_chart_->addAxis(dispersion_time_, Qt::AlignBottom);
+  dispersion_chart_->addAxis(dispersion_axis_, Qt::AlignLeft);
+  dispersion_->attachAxis(dispersion_time_);
+  dispersion_->attachAxis(dispersion_axis_);
+
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(make_view(profile_chart_));
-  layout->addWidget(make_view(series_chart_));
+  profile_view_ = make_view(profile_chart_);
+  series_view_ = make_view(series_chart_);
+  temperature_view_ = make_view(temperature_chart_);
+  dispersion_view_ = make_view(dispersion_chart_);
+  for (QChartView* v : {profile_view_, series_view_, temperature_view_, dispersion_view_}) layout->addWidget(v, 1);
   clear();
+}
+
+void LivePlots::show_granular_gas(bool on) {
+  granular_ = on;
+  profile_view_->setVisible(!on);
+  series_view_->setVisible(!on);
+  temperature_view_->setVisible(on);
+  dispersion_view_->setVisible(on);
+}
+
+int LivePlots::temperature_points() const { return static_cast<int>(temperature_->count()); }
+
+double LivePlots::latest_dispersion() const {
+  return dispersion_->count() > 0 ? dispersion_->at(dispersion_->count() - 1).y() : 0.0;
+}
+
+void LivePlots::add_granular(const Snapshot& s) {
+  // Equal masses (a scene has one diameter and density): the mass-weighted mean of
+  // diagnostics.hpp is the plain mean.
+  const auto n = static_cast<double>(s.particles());
+  double mx = 0.0, my = 0.0, sq = 0.0;
+  for (std::size_t i = 0; i < s.particles(); ++i) {
+    mx += s.vx[i] / n;
+    my += s.vy[i] / n;
+  }
+  for (std::size_t i = 0; i < s.particles(); ++i)
+    sq += (s.vx[i] - mx) * (s.vx[i] - mx) + (s.vy[i] - my) * (s.vy[i] - my);
+  const double temperature = 0.5 * sq / n;
+  if (temperature > 0.0) {  // a log axis has no place for zero
+    temperature_->append(s.time_s, temperature);
+    temperature_min_ = temperature_->count() == 1 ? temperature : std::min(temperature_min_, temperature);
+    temperature_max_ = temperature_->count() == 1 ? temperature : std::max(temperature_max_, temperature);
+  }
+  const double cell = kDispersionCellDiameters * 2.0 * s.radius.front();
+  const double d = count_dispersion(s.x, s.y, s.width_m, s.height_m, cell).index;
+  dispersion_->append(s.time_s, d);
+  dispersion_max_ = std::max(dispersion_max_, d);
+  for (QLineSeries* series : {temperature_, dispersion_})
+    if (series->count() > kSeriesPoints) series->removePoints(0, series->count() - kSeriesPoints);
+  const double t0 = dispersion_->at(0).x();
+  granular_time_->setRange(t0, std::max(s.time_s, t0 + 0.1));
+  dispersion_time_->setRange(t0, std::max(s.time_s, t0 + 0.1));
+  // Whole decades, so that the log axis labels its ends.
+  temperature_axis_->setRange(std::pow(10.0, std::floor(std::log10(temperature_min_))),
+                              std::pow(10.0, std::ceil(std::log10(temperature_max_ * 1.0001))));
+  dispersion_axis_->setRange(0.0, 1.1 * dispersion_max_);
 }
 
 void LivePlots::clear() {
@@ -79,6 +161,10 @@ void LivePlots::clear() {
   holdup_->clear();
   pressure_->clear();
   time_axis_->setRange(0.0, 1.0);
+  temperature_->clear();
+  dispersion_->clear();
+  temperature_min_ = temperature_max_ = dispersion_max_ = 1.0;
+  show_granular_gas(false);
 }
 
 void LivePlots::set_profile_height(double y_m) {
@@ -92,7 +178,15 @@ void LivePlots::set_profile_height(double y_m) {
 
 void LivePlots::add(const Snapshot& s, double particle_mass_kg, double depth_m) {
   if (s.time_s <= last_time_) return;
+  const bool first = last_time_ < 0.0;
   last_time_ = s.time_s;
+  if (first) show_granular_gas(!s.has_gas && s.particles() > 0);
+  if (granular_) {
+    if (s.particles() == 0 || s.time_s - last_series_time_ < kSeriesEvery) return;
+    last_series_time_ = s.time_s;
+    add_granular(s);
+    return;
+  }
   if (s.has_gas) {
     const SnapshotGas& g = s.gas;
     const int j = std::clamp(static_cast<int>(profile_height_ / g.dy), 0, g.ny - 1);

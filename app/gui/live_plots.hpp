@@ -1,13 +1,16 @@
 #pragma once
-// The live plots beside the view (Qt Charts): the running lateral solids-fraction profile
-// at the chosen height, and the hold-up and pressure-drop time series, computed from the
-// snapshots the view draws.
+// The live plots beside the view (Qt Charts), computed from the snapshots the view draws:
+// with a gas, the running lateral solids-fraction profile at the chosen height and the
+// hold-up and pressure-drop time series; without one (a granular gas), the granular
+// temperature on a log scale (Haff's law) and the counts' dispersion (clusters).
 #include <QWidget>
 
 #include "engine/snapshot.hpp"
 
 class QChart;
+class QChartView;
 class QLineSeries;
+class QLogValueAxis;
 class QValueAxis;
 
 namespace riser::gui {
@@ -21,9 +24,22 @@ class LivePlots : public QWidget {
   void set_profile_height(double y_m);
   void clear();
   int profile_samples() const { return profile_samples_; }
+  // For tests: whether the charts of a gas-less scene show, and their latest points.
+  bool showing_granular_gas() const { return granular_; }
+  int temperature_points() const;
+  double latest_dispersion() const;
 
  private:
   void redraw_profile();
+  void show_granular_gas(bool on);
+  void add_granular(const Snapshot& s);
+  QChartView *profile_view_, *series_view_, *temperature_view_, *dispersion_view_;
+  QChart *temperature_chart_, *dispersion_chart_;
+  QLineSeries *temperature_, *dispersion_;
+  QValueAxis *granular_time_, *dispersion_time_, *dispersion_axis_;
+  QLogValueAxis* temperature_axis_;
+  bool granular_ = false;
+  double temperature_min_ = 1.0, temperature_max_ = 1.0, dispersion_max_ = 1.0;
   QChart *profile_chart_, *series_chart_;
   QLineSeries *profile_, *holdup_, *pressure_;
   QValueAxis *profile_x_, *profile_y_, *time_axis_, *holdup_axis_, *pressure_axis_;

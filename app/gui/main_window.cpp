@@ -306,6 +306,12 @@ bool MainWindow::open_scene(const std::filesystem::path& file, const std::vector
   runner_->set_speed_limit(speed_->currentData().toDouble());
   controls_from_parameters(runner_->status().parameters);
   update_locked_info();
+  // A gas-less scene of many particles cools far below the riser's colour range (half the
+  // inlet velocity, at least 0.5 m/s), so its default colouring is the speed over the rms
+  // speed; a choice other than the two defaults is the user's and stays.
+  const bool granular = !scene_.gas.enabled && runner_->status().particles > 1;
+  if (color_->currentText() == (granular ? "vertical_velocity" : "relative_speed"))
+    color_->setCurrentText(granular ? "relative_speed" : "vertical_velocity");
   plots_->clear();
   plots_->set_profile_height(scene_.statistics.profile_heights_m.empty() ? 0.1 * scene_.domain.height
                                                                          : scene_.statistics.profile_heights_m.front());

@@ -43,6 +43,7 @@ class MainWindow : public QMainWindow {
 
   // For automation and tests.
   LiveRunner* runner() const { return runner_.get(); }
+  const LivePlots* plots() const { return plots_; }
   void play();
   void pause();
   // What the timer does: the newest snapshot drawn, the status and the controls updated.
