@@ -109,8 +109,7 @@ Snapshot snapshot_from_files(const PlotOptions& o) {
   s.title = scene.title;
   s.width_m = scene.domain.width;
   s.height_m = scene.domain.height;
-  s.parameters = {scene.particle_collision, scene.wall_collision, scene.gas.inflow_velocity_m_s,
-                  scene.forces.shear_lift, scene.forces.magnus_lift, scene.forces.fluid_torque};
+  s.parameters = snapshot_parameters(scene);
   s.x = p.column("x");
   s.y = p.column("y");
   s.vx = p.column("vx");

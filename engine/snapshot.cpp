@@ -5,6 +5,14 @@
 
 namespace riser {
 
+SnapshotParameters snapshot_parameters(const Scene& s) {
+  SnapshotParameters p{s.particle_collision, s.wall_collision, s.gas.enabled ? s.gas.inflow_velocity_m_s : 0.0,
+                       s.forces.shear_lift, s.forces.magnus_lift, s.forces.fluid_torque};
+  p.walls = false;
+  for (Side side : {Side::left, Side::right, Side::bottom, Side::top}) p.walls = p.walls || s.domain.reflects(side);
+  return p;
+}
+
 Snapshot take_snapshot(const Simulation& sim) {
   const Scene& s = sim.scene();
   const ParticleArrays& p = sim.particles();
@@ -14,8 +22,7 @@ Snapshot take_snapshot(const Simulation& sim) {
   out.steps = sim.steps();
   out.width_m = s.domain.width;
   out.height_m = s.domain.height;
-  out.parameters = {s.particle_collision, s.wall_collision, s.gas.enabled ? s.gas.inflow_velocity_m_s : 0.0,
-                    s.forces.shear_lift, s.forces.magnus_lift, s.forces.fluid_torque};
+  out.parameters = snapshot_parameters(s);
   out.x = p.x;
   out.y = p.y;
   out.vx = p.vx;

@@ -11,11 +11,13 @@
 namespace riser {
 
 class Simulation;
+struct Scene;
 
 struct SnapshotParameters {
   CollisionParams particle, wall;
   double gas_velocity_m_s = 0.0;  // superficial, at the inlet
   bool shear_lift = false, magnus_lift = false, fluid_torque = false;
+  bool walls = true;  // whether any side reflects particles (the wall parameters apply)
 };
 
 struct SnapshotGas {
@@ -41,6 +43,9 @@ struct Snapshot {
   std::size_t particles() const { return x.size(); }
 };
 
+// The collision, gas and force parameters of a scene (a running simulation's scene holds the
+// live changes), and whether its domain has walls.
+SnapshotParameters snapshot_parameters(const Scene& s);
 Snapshot take_snapshot(const Simulation& sim);
 
 }  // namespace riser

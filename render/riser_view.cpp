@@ -411,9 +411,9 @@ struct RiserView::Impl {
       line += (line.empty() ? "" : " ") + w;
     }
     title += line;
-    std::string t = fmt::format("{}\n\nt = {:.3f} s\n{} particles\n\nparticle-particle\n  e = {:.3g}  mu = {:.3g}\n"
-                                "particle-wall\n  e = {:.3g}  mu = {:.3g}\n",
-                                title, s.time_s, s.particles(), p.particle.e, p.particle.mu, p.wall.e, p.wall.mu);
+    std::string t = fmt::format("{}\n\nt = {:.3f} s\n{} particles\n\nparticle-particle\n  e = {:.3g}  mu = {:.3g}\n",
+                                title, s.time_s, s.particles(), p.particle.e, p.particle.mu);
+    if (p.walls) t += fmt::format("particle-wall\n  e = {:.3g}  mu = {:.3g}\n", p.wall.e, p.wall.mu);
     if (s.has_gas)
       t += fmt::format("\ngas inlet {:.2f} m/s\nshear lift  {}\nMagnus lift {}\nfluid torque {}\n", p.gas_velocity_m_s,
                        on(p.shear_lift), on(p.magnus_lift), on(p.fluid_torque));
