@@ -213,6 +213,35 @@ TEST(Gui, AGranularGasPlotsItsTemperatureAndClustering) {
   EXPECT_GE(w.plots()->temperature_points(), 2);
 }
 
+TEST(Gui, TheHaffPresetPlotsHaffsLawBesideItsTemperature) {
+  // MODEL.md 9: within a few percent up to about 3 t0 (t0 = 61 ms for this preset); the
+  // curve starts again from the measured temperature when e changes.
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(w.open_preset("granular-gas"));
+  w.runner()->set_stop_time(0.18);
+  w.play();
+  ASSERT_TRUE(process_until([&] { return !w.runner()->status().running && w.runner()->status().steps == 180; }, 60s));
+  ASSERT_TRUE(process_until([&] { w.refresh_from_engine(); return w.plots()->haff_points() >= 2; }, 5s));
+  ASSERT_GT(w.plots()->latest_haff(), 0.0);
+  EXPECT_NEAR(w.plots()->latest_temperature() / w.plots()->latest_haff(), 1.0, 0.05)
+      << "T = " << w.plots()->latest_temperature() << ", Haff " << w.plots()->latest_haff();
+  EXPECT_LT(w.plots()->latest_haff(), 0.5 * 0.5) << "it has cooled to below half T0";
+  // e = 0.5 from here: the old curve would stay 4.5 times above the gas by t = 0.28 s.
+  Simulation::LiveParameters p = w.runner()->status().parameters;
+  p.particle.e = 0.5;
+  w.set_live(p);
+  w.runner()->set_stop_time(0.28);
+  w.play();
+  ASSERT_TRUE(process_until([&] { return !w.runner()->status().running && w.runner()->status().steps == 280; }, 60s));
+  ASSERT_TRUE(process_until([&] { w.refresh_from_engine(); return w.plots()->latest_temperature() < 0.02; }, 5s));
+  EXPECT_NEAR(w.plots()->latest_temperature() / w.plots()->latest_haff(), 1.0, 0.1)
+      << "T = " << w.plots()->latest_temperature() << ", Haff " << w.plots()->latest_haff();
+  // The riser section is no free gas: no Haff curve.
+  ASSERT_TRUE(w.open_preset("riser-section"));
+  EXPECT_EQ(w.plots()->haff_points(), 0);
+}
+
 TEST(Gui, ClosingDuringARunStopsCleanly) {
   auto w = std::make_unique<MainWindow>();
   w->show();

@@ -6,11 +6,22 @@
 #include <numbers>
 
 #include "engine/diagnostics.hpp"
+#include "engine/haff.hpp"
 #include "engine/simulation.hpp"
 #include "scene_builders.hpp"
 
 namespace riser {
 namespace {
+
+TEST(Haff, TimeConstantOfTheGranularGasPreset) {
+  // 1,999 disks of 0.5 mm in the preset's 0.0886 m box (nu = 0.0500006) at T0 = 0.5 m^2/s^2,
+  // e = 0.9: omega0 = 345.9018 1/s, t0 = 60.863 ms (worked out by hand from MODEL.md 9).
+  const double n = 1999.0 / (0.0886 * 0.0886);
+  EXPECT_NEAR(haff_time_s(5e-4, n, 0.9, 0.5), 0.06086302290336005, 1e-15);
+  EXPECT_NEAR(haff_temperature(0.5, 0.1, 0.06086302290336005), 0.07157553299320162, 1e-15);
+  EXPECT_TRUE(std::isinf(haff_time_s(5e-4, n, 1.0, 0.5)));  // elastic: no cooling
+  EXPECT_EQ(haff_temperature(0.5, 3.0, haff_time_s(5e-4, n, 1.0, 0.5)), 0.5);
+}
 
 TEST(Haff, HomogeneousCoolingFollowsHaffsLawTo3t0) {
   const double d = 5e-4, nu = 0.05, e = 0.9, theta0 = 0.5;
@@ -28,11 +39,8 @@ TEST(Haff, HomogeneousCoolingFollowsHaffsLawTo3t0) {
     const auto& p = sim.particles();
     const double m = p.mass[0];
     const double n_density = static_cast<double>(p.size()) / (side * side);
-    const double nu_actual = n_density * std::numbers::pi * d * d / 4.0;
-    const double g2 = (1.0 - 7.0 * nu_actual / 16.0) / std::pow(1.0 - nu_actual, 2);
     const double t_ke0 = measure_energy_momentum(p).translational_j / static_cast<double>(p.size());
-    const double omega0 = 2.0 * d * n_density * g2 * std::sqrt(std::numbers::pi * t_ke0 / m);
-    const double t0 = 4.0 / ((1.0 - e * e) * omega0);
+    const double t0 = haff_time_s(d, n_density, e, t_ke0 / m);
     s.dt_s = t0 / 100.0;
     Simulation run(s);
     for (int k = 0; k < 4; ++k) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/count_dispersion.hpp"
+#include "engine/haff.hpp"
 
 #include <QChart>
 #include <QChartView>
@@ -71,14 +72,22 @@ LivePlots::LivePlots(QWidget* parent) : QWidget(parent) {
   temperature_ = new QLineSeries;
   temperature_->setName("T (m^2/s^2)");
   temperature_chart_->addSeries(temperature_);
+  haff_ = new QLineSeries;
+  haff_->setName("Haff's law");
+  QPen dashed = haff_->pen();
+  dashed.setStyle(Qt::DashLine);
+  haff_->setPen(dashed);
+  temperature_chart_->addSeries(haff_);
   granular_time_ = new QValueAxis;
   granular_time_->setTitleText("t (s)");
   temperature_axis_ = new QLogValueAxis;
   temperature_axis_->setLabelFormat("%.0e");
   temperature_chart_->addAxis(granular_time_, Qt::AlignBottom);
   temperature_chart_->addAxis(temperature_axis_, Qt::AlignLeft);
-  temperature_->attachAxis(granular_time_);
-  temperature_->attachAxis(temperature_axis_);
+  for (QLineSeries* series : {temperature_, haff_}) {
+    series->attachAxis(granular_time_);
+    series->attachAxis(temperature_axis_);
+  }
 
   dispersion_chart_ = new QChart;
   dispersion_chart_->setTitle("clustering: count dispersion in cells of 10 d");
@@ -113,6 +122,18 @@ void LivePlots::show_granular_gas(bool on) {
 }
 
 int LivePlots::temperature_points() const { return static_cast<int>(temperature_->count()); }
+int LivePlots::haff_points() const { return static_cast<int>(haff_->count()); }
+double LivePlots::latest_temperature() const {
+  return temperature_->count() > 0 ? temperature_->at(temperature_->count() - 1).y() : 0.0;
+}
+double LivePlots::latest_haff() const { return haff_->count() > 0 ? haff_->at(haff_->count() - 1).y() : 0.0; }
+
+void LivePlots::set_haff_gas(double diameter_m, double number_density_m2) {
+  haff_diameter_ = diameter_m;
+  haff_density_ = number_density_m2;
+  haff_started_ = false;
+  haff_->clear();
+}
 
 double LivePlots::latest_dispersion() const {
   return dispersion_->count() > 0 ? dispersion_->at(dispersion_->count() - 1).y() : 0.0;
@@ -130,16 +151,31 @@ void LivePlots::add_granular(const Snapshot& s) {
   for (std::size_t i = 0; i < s.particles(); ++i)
     sq += (s.vx[i] - mx) * (s.vx[i] - mx) + (s.vy[i] - my) * (s.vy[i] - my);
   const double temperature = 0.5 * sq / n;
+  // Haff's law holds for smooth disks: with friction (a live mu > 0) it is not drawn.
+  const bool smooth = s.parameters.particle.mu == 0.0;
+  if (haff_density_ > 0.0 && smooth && temperature > 0.0 && (!haff_started_ || s.parameters.particle.e != haff_e_)) {
+    haff_started_ = true;
+    haff_e_ = s.parameters.particle.e;
+    haff_t1_ = s.time_s;
+    haff_temperature1_ = temperature;
+    haff_t0_ = haff_time_s(haff_diameter_, haff_density_, haff_e_, temperature);
+  }
+  if (!smooth) haff_started_ = false;
   if (temperature > 0.0) {  // a log axis has no place for zero
     temperature_->append(s.time_s, temperature);
     temperature_min_ = temperature_->count() == 1 ? temperature : std::min(temperature_min_, temperature);
     temperature_max_ = temperature_->count() == 1 ? temperature : std::max(temperature_max_, temperature);
   }
+  if (haff_started_) {
+    const double haff = haff_temperature(haff_temperature1_, s.time_s - haff_t1_, haff_t0_);
+    haff_->append(s.time_s, haff);
+    temperature_min_ = std::min(temperature_min_, haff);  // the theory below a gas that clusters
+  }
   const double cell = kDispersionCellDiameters * 2.0 * s.radius.front();
   const double d = count_dispersion(s.x, s.y, s.width_m, s.height_m, cell).index;
   dispersion_->append(s.time_s, d);
   dispersion_max_ = std::max(dispersion_max_, d);
-  for (QLineSeries* series : {temperature_, dispersion_})
+  for (QLineSeries* series : {temperature_, dispersion_, haff_})
     if (series->count() > kSeriesPoints) series->removePoints(0, series->count() - kSeriesPoints);
   const double t0 = dispersion_->at(0).x();
   granular_time_->setRange(t0, std::max(s.time_s, t0 + 0.1));
@@ -163,6 +199,8 @@ void LivePlots::clear() {
   time_axis_->setRange(0.0, 1.0);
   temperature_->clear();
   dispersion_->clear();
+  haff_->clear();
+  haff_started_ = false;
   temperature_min_ = temperature_max_ = dispersion_max_ = 1.0;
   show_granular_gas(false);
 }
