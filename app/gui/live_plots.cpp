@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 #include "engine/count_dispersion.hpp"
 #include "engine/haff.hpp"
@@ -26,82 +27,72 @@ QChartView* make_view(QChart* chart) {
   chart->setMargins(QMargins(2, 2, 2, 2));
   return v;
 }
+
+QLineSeries* named_series(const QString& name) {
+  auto* series = new QLineSeries;
+  series->setName(name);
+  return series;
+}
+
+QChart* chart_of(const QString& title, std::initializer_list<QLineSeries*> series) {
+  auto* chart = new QChart;
+  chart->setTitle(title.toHtmlEscaped());  // the title is rich text: "<v>" is no tag
+  for (QLineSeries* s : series) chart->addSeries(s);
+  return chart;
+}
+
+template <class Axis>
+Axis* axis_with(const QString& title, const char* label_format) {
+  auto* axis = new Axis;
+  axis->setTitleText(title);
+  if (label_format) axis->setLabelFormat(label_format);
+  return axis;
+}
+
+// Puts the axis on the chart's side `where` and measures the series along it.
+void attach(QChart* chart, QAbstractAxis* axis, Qt::Alignment where, std::initializer_list<QLineSeries*> series) {
+  chart->addAxis(axis, where);
+  for (QLineSeries* s : series) s->attachAxis(axis);
+}
 }  // namespace
 
 LivePlots::LivePlots(QWidget* parent) : QWidget(parent) {
-  profile_chart_ = new QChart;
-  profile_chart_->setTitle("solids fraction across the riser (running mean)");
-  profile_ = new QLineSeries;
-  profile_->setName("1 - eps");
-  profile_chart_->addSeries(profile_);
-  profile_x_ = new QValueAxis;
-  profile_x_->setTitleText("x (mm)");
-  profile_y_ = new QValueAxis;
-  profile_y_->setLabelFormat("%.3g");
-  profile_chart_->addAxis(profile_x_, Qt::AlignBottom);
-  profile_chart_->addAxis(profile_y_, Qt::AlignLeft);
-  profile_->attachAxis(profile_x_);
-  profile_->attachAxis(profile_y_);
+  profile_ = named_series("1 - eps");
+  profile_chart_ = chart_of("solids fraction across the riser (running mean)", {profile_});
+  profile_x_ = axis_with<QValueAxis>("x (mm)", nullptr);
+  profile_y_ = axis_with<QValueAxis>("", "%.3g");
+  attach(profile_chart_, profile_x_, Qt::AlignBottom, {profile_});
+  attach(profile_chart_, profile_y_, Qt::AlignLeft, {profile_});
 
-  series_chart_ = new QChart;
-  series_chart_->setTitle("hold-up and pressure drop");
-  holdup_ = new QLineSeries;
-  holdup_->setName("hold-up (kg/m)");
-  pressure_ = new QLineSeries;
-  pressure_->setName("pressure drop 10-90 % (Pa)");
-  series_chart_->addSeries(holdup_);
-  series_chart_->addSeries(pressure_);
-  time_axis_ = new QValueAxis;
-  time_axis_->setTitleText("t (s)");
-  holdup_axis_ = new QValueAxis;
-  pressure_axis_ = new QValueAxis;
-  holdup_axis_->setLabelFormat("%.3g");
-  pressure_axis_->setLabelFormat("%.3g");
-  series_chart_->addAxis(time_axis_, Qt::AlignBottom);
-  series_chart_->addAxis(holdup_axis_, Qt::AlignLeft);
-  series_chart_->addAxis(pressure_axis_, Qt::AlignRight);
-  holdup_->attachAxis(time_axis_);
-  holdup_->attachAxis(holdup_axis_);
-  pressure_->attachAxis(time_axis_);
-  pressure_->attachAxis(pressure_axis_);
+  holdup_ = named_series("hold-up (kg/m)");
+  pressure_ = named_series("pressure drop 10-90 % (Pa)");
+  series_chart_ = chart_of("hold-up and pressure drop", {holdup_, pressure_});
+  time_axis_ = axis_with<QValueAxis>("t (s)", nullptr);
+  holdup_axis_ = axis_with<QValueAxis>("", "%.3g");
+  pressure_axis_ = axis_with<QValueAxis>("", "%.3g");
+  attach(series_chart_, time_axis_, Qt::AlignBottom, {holdup_, pressure_});
+  attach(series_chart_, holdup_axis_, Qt::AlignLeft, {holdup_});
+  attach(series_chart_, pressure_axis_, Qt::AlignRight, {pressure_});
 
   // Without a gas: Haff's law is a straight line on log axes at late times, and the
   // dispersion's rise is the clustering instability.
-  temperature_chart_ = new QChart;
-  temperature_chart_->setTitle(QString("granular temperature <|v - <v>|^2> / 2").toHtmlEscaped());
-  temperature_ = new QLineSeries;
-  temperature_->setName("T (m^2/s^2)");
-  temperature_chart_->addSeries(temperature_);
-  haff_ = new QLineSeries;
-  haff_->setName("Haff's law");
+  temperature_ = named_series("T (m^2/s^2)");
+  haff_ = named_series("Haff's law");
   QPen dashed = haff_->pen();
   dashed.setStyle(Qt::DashLine);
   haff_->setPen(dashed);
-  temperature_chart_->addSeries(haff_);
-  granular_time_ = new QValueAxis;
-  granular_time_->setTitleText("t (s)");
-  temperature_axis_ = new QLogValueAxis;
-  temperature_axis_->setLabelFormat("%.0e");
-  temperature_chart_->addAxis(granular_time_, Qt::AlignBottom);
-  temperature_chart_->addAxis(temperature_axis_, Qt::AlignLeft);
-  for (QLineSeries* series : {temperature_, haff_}) {
-    series->attachAxis(granular_time_);
-    series->attachAxis(temperature_axis_);
-  }
+  temperature_chart_ = chart_of("granular temperature <|v - <v>|^2> / 2", {temperature_, haff_});
+  granular_time_ = axis_with<QValueAxis>("t (s)", nullptr);
+  temperature_axis_ = axis_with<QLogValueAxis>("", "%.0e");
+  attach(temperature_chart_, granular_time_, Qt::AlignBottom, {temperature_, haff_});
+  attach(temperature_chart_, temperature_axis_, Qt::AlignLeft, {temperature_, haff_});
 
-  dispersion_chart_ = new QChart;
-  dispersion_chart_->setTitle("clustering: count dispersion in cells of 10 d");
-  dispersion_ = new QLineSeries;
-  dispersion_->setName("var(N) / mean(N)  (1: random scatter)");
-  dispersion_chart_->addSeries(dispersion_);
-  dispersion_time_ = new QValueAxis;
-  dispersion_time_->setTitleText("t (s)");
-  dispersion_axis_ = new QValueAxis;
-  dispersion_axis_->setLabelFormat("%.3g");
-  dispersion_chart_->addAxis(dispersion_time_, Qt::AlignBottom);
-  dispersion_chart_->addAxis(dispersion_axis_, Qt::AlignLeft);
-  dispersion_->attachAxis(dispersion_time_);
-  dispersion_->attachAxis(dispersion_axis_);
+  dispersion_ = named_series("var(N) / mean(N)  (1: random scatter)");
+  dispersion_chart_ = chart_of("clustering: count dispersion in cells of 10 d", {dispersion_});
+  dispersion_time_ = axis_with<QValueAxis>("t (s)", nullptr);
+  dispersion_axis_ = axis_with<QValueAxis>("", "%.3g");
+  attach(dispersion_chart_, dispersion_time_, Qt::AlignBottom, {dispersion_});
+  attach(dispersion_chart_, dispersion_axis_, Qt::AlignLeft, {dispersion_});
 
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -211,7 +202,7 @@ void LivePlots::set_profile_height(double y_m) {
   profile_sum_.clear();
   profile_samples_ = 0;
   profile_->clear();
-  profile_chart_->setTitle(QString("solids fraction at y = %1 m (running mean)").arg(y_m, 0, 'g', 3));
+  profile_chart_->setTitle(QString("solids fraction at y = %1 m (running mean)").arg(y_m, 0, 'g', 3).toHtmlEscaped());
 }
 
 void LivePlots::add(const Snapshot& s, double particle_mass_kg, double depth_m) {
