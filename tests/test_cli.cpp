@@ -107,11 +107,21 @@ TEST(Cli, RunWritesTheDocumentedOutputs) {
   EXPECT_TRUE(j["stage_profile"].contains("free_flight"));
   EXPECT_FALSE(j["stage_profile"].contains("external_forces"));  // no gravity in this scene
   EXPECT_TRUE(j["kinetic_energy_j"].contains("rotational"));
-  // timeseries: header plus one row per 0.005 s from 0 to 0.05.
+  // No gas: the counts' dispersion instead of clusters, an even gas (below 1) at the start,
+  // in cells of ten diameters across the 0.0886 m box.
+  ASSERT_TRUE(j.contains("count_dispersion"));
+  EXPECT_LT(j["count_dispersion"]["index"].get<double>(), 1.0);
+  EXPECT_EQ(j["count_dispersion"]["cells"][0].get<int>(), 18);
+  // timeseries: header plus one row per 0.005 s from 0 to 0.05, the dispersion last.
   std::ifstream ts(dir / "timeseries.csv");
   int lines = 0;
-  for (std::string l; std::getline(ts, l);) ++lines;
+  std::string header;
+  for (std::string l; std::getline(ts, l);) {
+    if (lines == 0) header = l;
+    ++lines;
+  }
   EXPECT_EQ(lines, 1 + 11);
+  EXPECT_TRUE(header.ends_with(",count_dispersion")) << header;
   // No temporary files are left behind by the atomic writes.
   for (const auto& e : fs::directory_iterator(dir))
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
