@@ -80,7 +80,12 @@ std::vector<std::string> particle_color_list() {
 }
 std::string field_names() {
   std::string out;
-  for (const auto& e : kFields) out += (out.empty() ? "" : ", ") + std::string(e.name);
+  for (const std::string& name : field_list()) out += (out.empty() ? "" : ", ") + name;
+  return out;
+}
+std::vector<std::string> field_list() {
+  std::vector<std::string> out;
+  for (const auto& e : kFields) out.emplace_back(e.name);
   return out;
 }
 std::string label_of(ParticleColor c) {

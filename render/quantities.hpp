@@ -24,6 +24,7 @@ std::string name_of(FieldKind f);
 std::string particle_color_names();
 std::vector<std::string> particle_color_list();  // the same names, in order (the GUI's menu)
 std::string field_names();
+std::vector<std::string> field_list();  // the same names, in order
 
 std::string label_of(ParticleColor c);  // with units, for the scalar bar
 std::string label_of(FieldKind f);

@@ -241,8 +241,8 @@ QWidget* MainWindow::build_controls() {
   auto* view_box = new QGroupBox("View");
   auto* vl = new QFormLayout(view_box);
   field_ = new QComboBox;
-  for (const char* f : {"solids_fraction", "gas_speed", "gas_u", "gas_v", "pressure", "vorticity", "none"})
-    field_->addItem(f);
+  for (const std::string& f : render::field_list()) field_->addItem(QString::fromStdString(f));
+  field_->setCurrentText("solids_fraction");  // as riser render draws by default
   color_ = new QComboBox;
   for (const std::string& c : render::particle_color_list()) color_->addItem(QString::fromStdString(c));
   arrows_ = new QCheckBox("gas velocity arrows");
