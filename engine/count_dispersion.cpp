@@ -4,7 +4,13 @@
 #include <cmath>
 #include <vector>
 
+#include "engine/scene.hpp"
+
 namespace riser {
+
+CountDispersion count_dispersion(const ParticleArrays& p, const Scene& s) {
+  return count_dispersion(p, s.domain.width, s.domain.height, kDispersionCellDiameters * s.particles.diameter_m);
+}
 
 CountDispersion count_dispersion(const std::vector<double>& x, const std::vector<double>& y, double width_m,
                                  double height_m, double cell_side_m) {

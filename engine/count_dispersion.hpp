@@ -28,5 +28,9 @@ inline CountDispersion count_dispersion(const ParticleArrays& p, double width_m,
                                         double cell_side_m) {
   return count_dispersion(p.x, p.y, width_m, height_m, cell_side_m);
 }
+// Over a scene's domain in cells of kDispersionCellDiameters: what the outputs and the
+// app report.
+struct Scene;
+CountDispersion count_dispersion(const ParticleArrays& p, const Scene& scene);
 
 }  // namespace riser

@@ -1,7 +1,10 @@
 #include "engine/live_runner.hpp"
 
 #include <algorithm>
+#include <cmath>
 
+#include "engine/count_dispersion.hpp"
+#include "engine/diagnostics.hpp"
 #include "engine/event_driver.hpp"
 
 namespace riser {
@@ -14,6 +17,7 @@ LiveRunner::LiveRunner(const Scene& scene) : scene_(scene), sim_(std::make_uniqu
   status_.parameters = sim_->live_parameters();
   status_.particles = sim_->particles().size();
   publish(true);
+  restart_trace();
   thread_ = std::thread([this] { run(); });
 }
 
@@ -57,6 +61,7 @@ void LiveRunner::reset() {
     running_ = false;
     pending_steps_ = 0;
     rate_window_.clear();
+    restart_trace();
   });
 }
 void LiveRunner::load(const Scene& scene) {
@@ -68,6 +73,7 @@ void LiveRunner::load(const Scene& scene) {
       scene_ = scene;
       running_ = false;
       rate_window_.clear();
+      restart_trace();
       std::lock_guard lock(mutex_);
       status_.error.clear();
     } catch (const std::exception& e) {
@@ -102,6 +108,45 @@ RunnerStatus LiveRunner::status_locked() const {
   RunnerStatus s = status_;
   s.commands_pending = done_ < posted_;
   return s;
+}
+
+Trace LiveRunner::trace_since(std::uint64_t run, std::size_t from) const {
+  std::lock_guard lock(mutex_);
+  Trace out;
+  out.run = trace_run_;
+  out.first = run == trace_run_ ? std::max(from, trace_first_) : trace_first_;
+  const std::size_t end = trace_first_ + trace_.size();
+  if (out.first < end) out.points.assign(trace_.begin() + static_cast<std::ptrdiff_t>(out.first - trace_first_), trace_.end());
+  out.first = std::min(out.first, end);
+  return out;
+}
+
+void LiveRunner::restart_trace() {
+  {
+    std::lock_guard lock(mutex_);
+    ++trace_run_;
+    trace_first_ = 0;
+    trace_.clear();
+  }
+  next_trace_s_ = sim_->time();
+  sample_trace();
+}
+
+void LiveRunner::sample_trace() {
+  // A hair of slack: a step's end time is a sum of dt's, not a multiple of the interval.
+  if (sim_->gas() || sim_->particles().empty() || sim_->time() < next_trace_s_ - 1e-9 * kTraceEvery) return;
+  TracePoint p;
+  p.time_s = sim_->time();
+  p.temperature_m2_s2 = measure_energy_momentum(sim_->particles()).temperature_m2_s2;
+  p.dispersion = count_dispersion(sim_->particles(), sim_->scene()).index;
+  p.particle = sim_->live_parameters().particle;
+  next_trace_s_ = (std::floor(p.time_s / kTraceEvery + 1e-6) + 1.0) * kTraceEvery;
+  std::lock_guard lock(mutex_);
+  trace_.push_back(p);
+  if (trace_.size() > kTraceKept) {
+    trace_.pop_front();
+    ++trace_first_;
+  }
 }
 
 RunnerStatus LiveRunner::wait_until(std::uint64_t steps, std::chrono::milliseconds timeout) const {
@@ -142,6 +187,7 @@ void LiveRunner::run() {
       try {
         sim_->step();
         stepped = true;
+        sample_trace();
       } catch (const StepFailure& e) {
         running_ = false;
         std::lock_guard lock(mutex_);

@@ -13,6 +13,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "engine/scene.hpp"
 #include "engine/simulation.hpp"
@@ -38,8 +39,24 @@ struct RunnerStatus {
   bool commands_pending = false;
 };
 
+// A run without gas, sampled by the engine every LiveRunner::kTraceEvery of simulated time,
+// so that the live plots' points do not depend on how often the window draws.
+struct TracePoint {
+  double time_s = 0.0;
+  double temperature_m2_s2 = 0.0;  // granular temperature (diagnostics.hpp)
+  double dispersion = 0.0;         // of the counts in cells of ten diameters (count_dispersion.hpp)
+  CollisionParams particle;        // as applied when sampled
+};
+struct Trace {
+  std::uint64_t run = 0;   // changes at every reset and load, where the points start again
+  std::size_t first = 0;   // the run's index of points[0]
+  std::vector<TracePoint> points;
+};
+
 class LiveRunner {
  public:
+  static constexpr double kTraceEvery = 0.01;        // s of simulated time
+  static constexpr std::size_t kTraceKept = 3000;    // the latest 30 s
   // Builds the simulation (PlacementError if the scene cannot be placed), paused.
   explicit LiveRunner(const Scene& scene);
   ~LiveRunner();  // stops the engine at the next step boundary and joins it
@@ -61,6 +78,9 @@ class LiveRunner {
   std::shared_ptr<const Snapshot> latest() const;
   RunnerStatus status() const;
   const Scene& initial_scene() const { return scene_; }
+  // The trace's points from the run's index `from` on, when `run` is the current run;
+  // otherwise all the current run's points that are kept. Empty for a scene with gas.
+  Trace trace_since(std::uint64_t run, std::size_t from) const;
 
   // Blocks until every command posted so far is applied and the engine has finished
   // `steps` steps in total, or a step has failed, or `timeout` passes; returns the status
@@ -73,6 +93,9 @@ class LiveRunner {
   void run();
   void publish(bool force);
   RunnerStatus status_locked() const;  // status() with mutex_ held
+  // Engine thread: a new run's trace (its t = 0 point), and a point when one is due.
+  void restart_trace();
+  void sample_trace();
 
   Scene scene_;  // the scene of the last load (engine thread only after construction)
   std::unique_ptr<Simulation> sim_;
@@ -92,6 +115,10 @@ class LiveRunner {
   std::uint64_t posted_ = 0, done_ = 0;  // commands posted, and applied with the status updated
   std::shared_ptr<const Snapshot> latest_;
   RunnerStatus status_;
+  double next_trace_s_ = 0.0;  // engine thread
+  std::uint64_t trace_run_ = 0;
+  std::size_t trace_first_ = 0;
+  std::deque<TracePoint> trace_;
   std::thread thread_;
 };
 

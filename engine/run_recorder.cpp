@@ -22,13 +22,6 @@ std::uint64_t steps_per(double interval_s, double dt_s) {
   return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval_s / dt_s)));
 }
 
-// How clustered a scene without gas is (count_dispersion.hpp), in the outputs' cells.
-CountDispersion dispersion_now(const Simulation& sim) {
-  const Scene& s = sim.scene();
-  return count_dispersion(sim.particles(), s.domain.width, s.domain.height,
-                          kDispersionCellDiameters * s.particles.diameter_m);
-}
-
 }  // namespace
 
 std::string particles_csv(const ParticleArrays& p) {
@@ -279,7 +272,7 @@ void RunRecorder::record_row(const Simulation& sim) {
                              em.translational_j, em.rotational_j, em.temperature_m2_s2,
                              em.momentum.x, em.momentum.y, c.collisions_pp, c.collisions_pw,
                              c.collapse_remedies, sim.particles_removed(), sim.particles_fed());
-  if (!sim.gas()) timeseries_ += fmt::format(",{}", dispersion_now(sim).index);
+  if (!sim.gas()) timeseries_ += fmt::format(",{}", count_dispersion(sim.particles(), sim.scene()).index);
   if (const GasSolver* gas = sim.gas()) {
     const Scene& s = sim.scene();
     const auto probes = s.output.pressure_probes.value_or(
@@ -382,7 +375,7 @@ void RunRecorder::finish(const Simulation& sim, double wall_time_s) {
                 // dt / tau of the explicit drag update at its largest; unstable above 2.
                 {"max_drag_dt_over_tau", sim.max_drag_stiffness()}};
   } else {
-    const CountDispersion d = dispersion_now(sim);
+    const CountDispersion d = count_dispersion(sim.particles(), sim.scene());
     j["count_dispersion"] = {{"index", d.index}, {"cells", {d.nx, d.ny}}, {"mean_count", d.mean_count}};
   }
   write_file_atomically(dir_ / "summary.json", j.dump(2) + "\n");

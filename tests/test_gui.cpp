@@ -210,7 +210,7 @@ TEST(Gui, AGranularGasPlotsItsTemperatureAndClustering) {
   ASSERT_TRUE(process_until([&] { w.refresh_from_engine(); return w.plots()->latest_dispersion() > 1.5; }, 5s))
       << "count dispersion at t = 0.3 s: " << w.plots()->latest_dispersion() << " (2.3 in riser run)";
   EXPECT_TRUE(w.plots()->showing_granular_gas());
-  EXPECT_GE(w.plots()->temperature_points(), 2);
+  EXPECT_EQ(w.plots()->temperature_points(), 31) << "one point every 0.01 s from 0 to 0.3 s, at full speed";
 }
 
 TEST(Gui, TheHaffPresetPlotsHaffsLawBesideItsTemperature) {
@@ -222,14 +222,16 @@ TEST(Gui, TheHaffPresetPlotsHaffsLawBesideItsTemperature) {
   w.runner()->set_stop_time(0.18);
   w.play();
   ASSERT_TRUE(process_until([&] { return !w.runner()->status().running && w.runner()->status().steps == 180; }, 60s));
-  ASSERT_TRUE(process_until([&] { w.refresh_from_engine(); return w.plots()->haff_points() >= 2; }, 5s));
+  ASSERT_TRUE(process_until([&] { w.refresh_from_engine(); return w.plots()->haff_points() >= 19; }, 5s))
+      << "one point every 0.01 s from 0 to 0.18 s: " << w.plots()->haff_points();
   ASSERT_GT(w.plots()->latest_haff(), 0.0);
   EXPECT_NEAR(w.plots()->latest_temperature() / w.plots()->latest_haff(), 1.0, 0.05)
       << "T = " << w.plots()->latest_temperature() << ", Haff " << w.plots()->latest_haff();
   EXPECT_LT(w.plots()->latest_haff(), 0.5 * 0.5) << "it has cooled to below half T0";
-  // e = 0.5 from here: the old curve would stay 4.5 times above the gas by t = 0.28 s.
+  // e = 0.7 from here (1.1 of its t0 by t = 0.28 s): the old curve would end 2.3 times
+  // above the gas.
   Simulation::LiveParameters p = w.runner()->status().parameters;
-  p.particle.e = 0.5;
+  p.particle.e = 0.7;
   w.set_live(p);
   w.runner()->set_stop_time(0.28);
   w.play();

@@ -8,6 +8,7 @@
 
 #include "engine/live_runner.hpp"
 #include "engine/scene_loader.hpp"
+#include "scene_builders.hpp"
 
 namespace riser {
 namespace {
@@ -62,6 +63,45 @@ TEST(LiveRunner, StatusSaysWhenCommandsAreStillOnTheirWay) {
   const RunnerStatus applied = runner.wait_until(0, 5s);
   EXPECT_FALSE(applied.commands_pending);
   EXPECT_FALSE(applied.running);
+}
+
+TEST(LiveRunner, AGranularGasIsSampledEveryHundredthOfASecond) {
+  // The live plots' points come from the engine at fixed simulated times, not from how
+  // often the window draws: 0, 0.01, ..., 0.1 s with dt = 2.5 ms.
+  Scene s = test::periodic_box(0.02, 0.02);
+  test::random_gas(s, 0.1, 0.5);
+  s.particle_collision = {0.9, 0.0, 0.0};
+  s.dt_s = 2.5e-3;
+  LiveRunner runner(s);
+  const Trace start = runner.trace_since(0, 0);
+  ASSERT_EQ(start.points.size(), 1u);
+  EXPECT_EQ(start.points[0].time_s, 0.0);
+  EXPECT_NEAR(start.points[0].temperature_m2_s2, 0.5, 0.05);
+  runner.set_stop_time(0.1);
+  runner.play();
+  ASSERT_EQ(runner.wait_until(40, 20s).steps, 40u);
+  const Trace later = runner.trace_since(start.run, 1);
+  EXPECT_EQ(later.run, start.run);
+  EXPECT_EQ(later.first, 1u);
+  ASSERT_EQ(later.points.size(), 10u);
+  for (std::size_t k = 0; k < later.points.size(); ++k) {
+    EXPECT_NEAR(later.points[k].time_s, 0.01 * static_cast<double>(k + 1), 1e-12);
+    EXPECT_EQ(later.points[k].particle.e, 0.9);
+  }
+  EXPECT_LT(later.points.back().temperature_m2_s2, 0.5 * start.points[0].temperature_m2_s2);  // it cools
+  EXPECT_GT(later.points.back().dispersion, 0.0);
+  EXPECT_TRUE(runner.trace_since(start.run, 11).points.empty());  // nothing new
+  // A reset starts a new run with its t = 0 point; an old reader gets all of it.
+  runner.reset();
+  runner.wait_until(0, 5s);
+  const Trace again = runner.trace_since(start.run, 11);
+  EXPECT_NE(again.run, start.run);
+  EXPECT_EQ(again.first, 0u);
+  ASSERT_EQ(again.points.size(), 1u);
+  EXPECT_EQ(again.points[0].time_s, 0.0);
+  // With gas, the plots draw from the snapshots: no trace.
+  LiveRunner riser(mini_riser());
+  EXPECT_TRUE(riser.trace_since(0, 0).points.empty());
 }
 
 TEST(LiveRunner, PauseStepResumeAndReset) {

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <initializer_list>
 
-#include "engine/count_dispersion.hpp"
 #include "engine/haff.hpp"
 
 #include <QChart>
@@ -104,12 +103,17 @@ LivePlots::LivePlots(QWidget* parent) : QWidget(parent) {
   clear();
 }
 
-void LivePlots::show_granular_gas(bool on) {
-  granular_ = on;
-  profile_view_->setVisible(!on);
-  series_view_->setVisible(!on);
-  temperature_view_->setVisible(on);
-  dispersion_view_->setVisible(on);
+void LivePlots::configure(bool granular, double diameter_m, double haff_number_density_m2) {
+  granular_ = granular;
+  diameter_ = diameter_m;
+  haff_density_ = haff_number_density_m2;
+  profile_view_->setVisible(!granular);
+  series_view_->setVisible(!granular);
+  temperature_view_->setVisible(granular);
+  dispersion_view_->setVisible(granular);
+  clear_granular();
+  trace_run_ = ~0ULL;  // a new runner numbers its runs from the start again
+  trace_next_ = 0;
 }
 
 int LivePlots::temperature_points() const { return static_cast<int>(temperature_->count()); }
@@ -119,58 +123,55 @@ double LivePlots::latest_temperature() const {
 }
 double LivePlots::latest_haff() const { return haff_->count() > 0 ? haff_->at(haff_->count() - 1).y() : 0.0; }
 
-void LivePlots::set_haff_gas(double diameter_m, double number_density_m2) {
-  haff_diameter_ = diameter_m;
-  haff_density_ = number_density_m2;
-  haff_started_ = false;
+void LivePlots::clear_granular() {
+  temperature_->clear();
+  dispersion_->clear();
   haff_->clear();
+  haff_started_ = false;
+  temperature_min_ = temperature_max_ = dispersion_max_ = 1.0;
+}
+
+void LivePlots::add_trace(const Trace& t) {
+  if (!granular_) return;
+  if (t.run != trace_run_) clear_granular();  // a reset or a new scene: from its t = 0
+  trace_run_ = t.run;
+  for (const TracePoint& p : t.points) add_point(p);
+  trace_next_ = t.first + t.points.size();
 }
 
 double LivePlots::latest_dispersion() const {
   return dispersion_->count() > 0 ? dispersion_->at(dispersion_->count() - 1).y() : 0.0;
 }
 
-void LivePlots::add_granular(const Snapshot& s) {
-  // Equal masses (a scene has one diameter and density): the mass-weighted mean of
-  // diagnostics.hpp is the plain mean.
-  const auto n = static_cast<double>(s.particles());
-  double mx = 0.0, my = 0.0, sq = 0.0;
-  for (std::size_t i = 0; i < s.particles(); ++i) {
-    mx += s.vx[i] / n;
-    my += s.vy[i] / n;
-  }
-  for (std::size_t i = 0; i < s.particles(); ++i)
-    sq += (s.vx[i] - mx) * (s.vx[i] - mx) + (s.vy[i] - my) * (s.vy[i] - my);
-  const double temperature = 0.5 * sq / n;
+void LivePlots::add_point(const TracePoint& p) {
+  const double temperature = p.temperature_m2_s2;
   // Haff's law holds for smooth disks: with friction (a live mu > 0) it is not drawn.
-  const bool smooth = s.parameters.particle.mu == 0.0;
-  if (haff_density_ > 0.0 && smooth && temperature > 0.0 && (!haff_started_ || s.parameters.particle.e != haff_e_)) {
+  const bool smooth = p.particle.mu == 0.0;
+  if (haff_density_ > 0.0 && smooth && temperature > 0.0 && (!haff_started_ || p.particle.e != haff_e_)) {
     haff_started_ = true;
-    haff_e_ = s.parameters.particle.e;
-    haff_t1_ = s.time_s;
+    haff_e_ = p.particle.e;
+    haff_t1_ = p.time_s;
     haff_temperature1_ = temperature;
-    haff_t0_ = haff_time_s(haff_diameter_, haff_density_, haff_e_, temperature);
+    haff_t0_ = haff_time_s(diameter_, haff_density_, haff_e_, temperature);
   }
   if (!smooth) haff_started_ = false;
   if (temperature > 0.0) {  // a log axis has no place for zero
-    temperature_->append(s.time_s, temperature);
+    temperature_->append(p.time_s, temperature);
     temperature_min_ = temperature_->count() == 1 ? temperature : std::min(temperature_min_, temperature);
     temperature_max_ = temperature_->count() == 1 ? temperature : std::max(temperature_max_, temperature);
   }
   if (haff_started_) {
-    const double haff = haff_temperature(haff_temperature1_, s.time_s - haff_t1_, haff_t0_);
-    haff_->append(s.time_s, haff);
+    const double haff = haff_temperature(haff_temperature1_, p.time_s - haff_t1_, haff_t0_);
+    haff_->append(p.time_s, haff);
     temperature_min_ = std::min(temperature_min_, haff);  // the theory below a gas that clusters
   }
-  const double cell = kDispersionCellDiameters * 2.0 * s.radius.front();
-  const double d = count_dispersion(s.x, s.y, s.width_m, s.height_m, cell).index;
-  dispersion_->append(s.time_s, d);
-  dispersion_max_ = std::max(dispersion_max_, d);
+  dispersion_->append(p.time_s, p.dispersion);
+  dispersion_max_ = std::max(dispersion_max_, p.dispersion);
   for (QLineSeries* series : {temperature_, dispersion_, haff_})
     if (series->count() > kSeriesPoints) series->removePoints(0, series->count() - kSeriesPoints);
   const double t0 = dispersion_->at(0).x();
-  granular_time_->setRange(t0, std::max(s.time_s, t0 + 0.1));
-  dispersion_time_->setRange(t0, std::max(s.time_s, t0 + 0.1));
+  granular_time_->setRange(t0, std::max(p.time_s, t0 + 0.1));
+  dispersion_time_->setRange(t0, std::max(p.time_s, t0 + 0.1));
   // Whole decades, so that the log axis labels its ends.
   temperature_axis_->setRange(std::pow(10.0, std::floor(std::log10(temperature_min_))),
                               std::pow(10.0, std::ceil(std::log10(temperature_max_ * 1.0001))));
@@ -188,12 +189,7 @@ void LivePlots::clear() {
   holdup_->clear();
   pressure_->clear();
   time_axis_->setRange(0.0, 1.0);
-  temperature_->clear();
-  dispersion_->clear();
-  haff_->clear();
-  haff_started_ = false;
-  temperature_min_ = temperature_max_ = dispersion_max_ = 1.0;
-  show_granular_gas(false);
+  clear_granular();
 }
 
 void LivePlots::set_profile_height(double y_m) {
@@ -206,16 +202,8 @@ void LivePlots::set_profile_height(double y_m) {
 }
 
 void LivePlots::add(const Snapshot& s, double particle_mass_kg, double depth_m) {
-  if (s.time_s <= last_time_) return;
-  const bool first = last_time_ < 0.0;
+  if (granular_ || s.time_s <= last_time_) return;  // a granular gas plots the trace
   last_time_ = s.time_s;
-  if (first) show_granular_gas(!s.has_gas && s.particles() > 0);
-  if (granular_) {
-    if (s.particles() == 0 || s.time_s - last_series_time_ < kSeriesEvery) return;
-    last_series_time_ = s.time_s;
-    add_granular(s);
-    return;
-  }
   if (s.has_gas) {
     const SnapshotGas& g = s.gas;
     const int j = std::clamp(static_cast<int>(profile_height_ / g.dy), 0, g.ny - 1);

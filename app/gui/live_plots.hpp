@@ -1,10 +1,12 @@
 #pragma once
-// The live plots beside the view (Qt Charts), computed from the snapshots the view draws:
-// with a gas, the running lateral solids-fraction profile at the chosen height and the
-// hold-up and pressure-drop time series; without one (a granular gas), the granular
-// temperature on a log scale (Haff's law) and the counts' dispersion (clusters).
+// The live plots beside the view (Qt Charts). With a gas, from the snapshots the view
+// draws: the running lateral solids-fraction profile at the chosen height and the hold-up
+// and pressure-drop time series. Without one (a granular gas), from the engine's trace
+// (LiveRunner): the granular temperature on a log scale, with Haff's law, and the counts'
+// dispersion (clusters).
 #include <QWidget>
 
+#include "engine/live_runner.hpp"
 #include "engine/snapshot.hpp"
 
 class QChart;
@@ -22,10 +24,14 @@ class LivePlots : public QWidget {
   // Adds a snapshot (new times only); particle_mass_kg and depth_m give the hold-up.
   void add(const Snapshot& s, double particle_mass_kg, double depth_m);
   void set_profile_height(double y_m);
-  // A smooth gas in a periodic box without gravity: Haff's law drawn beside the measured
-  // temperature, from the first sample and again from each change of e (number density
-  // <= 0: none). Kept by clear().
-  void set_haff_gas(double diameter_m, double number_density_m2);
+  // Which charts a scene gets: granular (no gas) or the riser's. In a periodic box without
+  // gravity (haff_number_density_m2 > 0) Haff's law is drawn beside the measured
+  // temperature, from the first point and again from each change of e. Kept by clear().
+  void configure(bool granular, double diameter_m, double haff_number_density_m2);
+  // A granular gas's new points; trace_run() and trace_next() say what to ask for.
+  void add_trace(const Trace& t);
+  std::uint64_t trace_run() const { return trace_run_; }
+  std::size_t trace_next() const { return trace_next_; }
   void clear();
   int profile_samples() const { return profile_samples_; }
   // For tests: whether the charts of a gas-less scene show, and their latest points.
@@ -38,8 +44,10 @@ class LivePlots : public QWidget {
 
  private:
   void redraw_profile();
-  void show_granular_gas(bool on);
-  void add_granular(const Snapshot& s);
+  void clear_granular();
+  void add_point(const TracePoint& p);
+  std::uint64_t trace_run_ = ~0ULL;  // none yet
+  std::size_t trace_next_ = 0;
   QChartView *profile_view_, *series_view_, *temperature_view_, *dispersion_view_;
   QChart *temperature_chart_, *dispersion_chart_;
   QLineSeries *temperature_, *dispersion_, *haff_;
@@ -48,7 +56,7 @@ class LivePlots : public QWidget {
   bool granular_ = false;
   double temperature_min_ = 1.0, temperature_max_ = 1.0, dispersion_max_ = 1.0;
   // Haff's law: the gas (density <= 0: off) and the segment since the last change of e.
-  double haff_diameter_ = 0.0, haff_density_ = 0.0;
+  double diameter_ = 0.0, haff_density_ = 0.0;
   bool haff_started_ = false;
   double haff_e_ = 0.0, haff_t1_ = 0.0, haff_temperature1_ = 0.0, haff_t0_ = 0.0;
   QChart *profile_chart_, *series_chart_;

@@ -319,8 +319,8 @@ bool MainWindow::open_scene(const std::filesystem::path& file, const std::vector
   bool periodic_box = !scene_.gas.enabled && scene_.gravity_m_s2.x == 0.0 && scene_.gravity_m_s2.y == 0.0;
   for (BoundaryKind side : scene_.domain.sides) periodic_box = periodic_box && side == BoundaryKind::periodic;
   const double particles = static_cast<double>(runner_->status().particles);
-  plots_->set_haff_gas(scene_.particles.diameter_m,
-                       periodic_box && particles > 1 ? particles / scene_.domain.area() : 0.0);
+  plots_->configure(granular, scene_.particles.diameter_m,
+                    periodic_box && particles > 1 ? particles / scene_.domain.area() : 0.0);
   drawn_serial_ = 0;
   stopped_reported_ = false;
   show_playing(false);
@@ -411,6 +411,9 @@ void MainWindow::refresh_from_engine() {
       fmt::format("t = {:.3f} s   {:.3g} sim-s/s   {} particles   last step {:.2f} ms{}{}", st.time_s, st.rate,
                   st.particles, st.last_step_ms, playing_ ? "" : "   (paused)",
                   st.error.empty() ? "" : "   STOPPED: " + st.error)));
+  // A granular gas's points, sampled by the engine (every 0.01 s of simulated time, however
+  // often this runs); the engine samples before it publishes the step's snapshot.
+  plots_->add_trace(runner_->trace_since(plots_->trace_run(), plots_->trace_next()));
   if (!st.commands_pending && !st.running && !stopped_reported_ && st.steps > 0 && on_stopped &&
       st.snapshot_serial == drawn_serial_) {
     stopped_reported_ = true;
