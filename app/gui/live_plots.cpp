@@ -122,6 +122,9 @@ double LivePlots::latest_temperature() const {
   return temperature_->count() > 0 ? temperature_->at(temperature_->count() - 1).y() : 0.0;
 }
 double LivePlots::latest_haff() const { return haff_->count() > 0 ? haff_->at(haff_->count() - 1).y() : 0.0; }
+double LivePlots::latest_dispersion() const {
+  return dispersion_->count() > 0 ? dispersion_->at(dispersion_->count() - 1).y() : 0.0;
+}
 
 void LivePlots::clear_granular() {
   temperature_->clear();
@@ -137,10 +140,6 @@ void LivePlots::add_trace(const Trace& t) {
   trace_run_ = t.run;
   for (const TracePoint& p : t.points) add_point(p);
   trace_next_ = t.first + t.points.size();
-}
-
-double LivePlots::latest_dispersion() const {
-  return dispersion_->count() > 0 ? dispersion_->at(dispersion_->count() - 1).y() : 0.0;
 }
 
 void LivePlots::add_point(const TracePoint& p) {
