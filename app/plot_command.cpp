@@ -72,7 +72,13 @@ render::ChartSpec axial_chart(const PlotOptions& o) {
   return spec;
 }
 
-render::ChartSpec timeseries_chart(const PlotOptions& o) {
+render::ChartSpec timeseries_chart(PlotOptions o) {
+  if (o.left.empty() || o.right.empty()) {
+    const render::CsvTable first = render::read_csv(fs::path(o.runs.front()) / "timeseries.csv");
+    const bool riser = first.has("solids_holdup_kg_m");
+    if (o.left.empty()) o.left = riser ? "solids_holdup_kg_m" : "granular_temperature_m2_s2";
+    if (o.right.empty()) o.right = riser ? "pressure_drop_pa" : first.has("count_dispersion") ? "count_dispersion" : "none";
+  }
   render::ChartSpec spec;
   spec.title = o.title.empty() ? fmt::format("{} (solid) and {} (dashed)", o.left, o.right) : o.title;
   spec.x_label = "time (s)";
@@ -185,12 +191,16 @@ CLI::App* add_plot_command(CLI::App& app, PlotOptions& o) {
   cmd->add_option("--title", o.title, "Chart title");
   cmd->add_option("--size", o.size, "Image size WIDTHxHEIGHT (default 1000x650)");
   cmd->add_option("--height", o.height_m, "profile: the height of the profile in m (default 0.2)");
-  cmd->add_option("--left", o.left, "timeseries: column on the left axis (default solids_holdup_kg_m)");
+  cmd->add_option("--left", o.left,
+                  "timeseries: column on the left axis (default solids_holdup_kg_m with a gas, "
+                  "granular_temperature_m2_s2 without)");
   cmd->add_option("--index", o.index, "snapshot: which particles_NNNNN.csv (default: the last)");
   cmd->add_option("--field", o.field, "snapshot: the gas field under the particles");
   cmd->add_option("--color", o.color, "snapshot: what colours the particles");
   cmd->add_option("--zoom-at", o.zoom_at, "snapshot: height (m) of the magnified window (default: the densest)");
-  cmd->add_option("--right", o.right, "timeseries: column on the right axis, or none (default pressure_drop_pa)");
+  cmd->add_option("--right", o.right,
+                  "timeseries: column on the right axis, or none (default pressure_drop_pa with a gas, "
+                  "count_dispersion without)");
   return cmd;
 }
 

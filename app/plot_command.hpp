@@ -22,7 +22,9 @@ struct PlotOptions {
   std::string title;
   std::string size = "1000x650";
   double height_m = 0.2;
-  std::string left = "solids_holdup_kg_m", right = "pressure_drop_pa";
+  // Empty: chosen by the first run (timeseries_chart): a riser's hold-up and pressure drop,
+  // a granular gas's temperature and count dispersion.
+  std::string left, right;
   std::string field = "solids_fraction", color = "vertical_velocity";
   double zoom_at = -1.0;  // snapshot: height of the magnified window; < 0: the densest region
 };

@@ -379,6 +379,16 @@ TEST(CliRender, PlotsOfRunOutputs) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.output.find("no_such_column"), std::string::npos) << bad.output;
 }
+
+TEST(CliRender, AGranularGasPlotsItsTemperatureAndDispersionByDefault) {
+  // A run without gas has no hold-up or pressure drop: the defaults follow what it has.
+  const auto run = temp_dir("plot_gas");
+  ASSERT_EQ(riser("run " + kPreset + " --until 0.05 -q --out " + run.string()).status, 0);
+  const fs::path png = run / "ts.png";
+  const auto r = riser("plot timeseries " + run.string() + " -o " + png.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_GT(fs::file_size(png), 2000u);
+}
 #endif
 
 TEST(Cli, ADtThatCannotBeStableIsRefusedAtLoadTime) {
