@@ -76,7 +76,10 @@ render::ChartSpec timeseries_chart(PlotOptions o) {
   if (o.left.empty() || o.right.empty()) {
     const render::CsvTable first = render::read_csv(fs::path(o.runs.front()) / "timeseries.csv");
     const bool riser = first.has("solids_holdup_kg_m");
-    if (o.left.empty()) o.left = riser ? "solids_holdup_kg_m" : "granular_temperature_m2_s2";
+    if (o.left.empty()) {
+      o.left = riser ? "solids_holdup_kg_m" : "granular_temperature_m2_s2";
+      o.log_left = o.log_left || !riser;  // a cooling gas spans decades (Haff: 1 / t^2)
+    }
     if (o.right.empty()) o.right = riser ? "pressure_drop_pa" : first.has("count_dispersion") ? "count_dispersion" : "none";
   }
   render::ChartSpec spec;
@@ -85,6 +88,7 @@ render::ChartSpec timeseries_chart(PlotOptions o) {
   spec.y_label = o.left;
   spec.right_label = o.right;
   spec.y_from_zero = true;
+  spec.log_y = o.log_left;
   for (std::size_t k = 0; k < o.runs.size(); ++k) {
     const render::CsvTable t = render::read_csv(fs::path(o.runs[k]) / "timeseries.csv");
     const std::string label = k < o.labels.size() ? o.labels[k] : label_of(o.runs[k]);
@@ -194,6 +198,8 @@ CLI::App* add_plot_command(CLI::App& app, PlotOptions& o) {
   cmd->add_option("--left", o.left,
                   "timeseries: column on the left axis (default solids_holdup_kg_m with a gas, "
                   "granular_temperature_m2_s2 without)");
+  cmd->add_flag("--log-left", o.log_left,
+               "timeseries: the left axis on a log scale (the default for a run without gas)");
   cmd->add_option("--index", o.index, "snapshot: which particles_NNNNN.csv (default: the last)");
   cmd->add_option("--field", o.field, "snapshot: the gas field under the particles");
   cmd->add_option("--color", o.color, "snapshot: what colours the particles");

@@ -25,6 +25,7 @@ struct PlotOptions {
   // Empty: chosen by the first run (timeseries_chart): a riser's hold-up and pressure drop,
   // a granular gas's temperature and count dispersion.
   std::string left, right;
+  bool log_left = false;  // timeseries: the left axis on a log scale (set with the gas's defaults)
   std::string field = "solids_fraction", color = "vertical_velocity";
   double zoom_at = -1.0;  // snapshot: height of the magnified window; < 0: the densest region
 };

@@ -98,12 +98,25 @@ vtkSmartPointer<vtkImageData> chart_image(vtkRenderWindow* window, const ChartSp
   chart->GetLegend()->SetHorizontalAlignment(spec.legend_bottom_left ? vtkChartLegend::LEFT : vtkChartLegend::RIGHT);
   chart->GetLegend()->SetVerticalAlignment(spec.legend_bottom_left ? vtkChartLegend::BOTTOM : vtkChartLegend::TOP);
   chart->GetLegend()->GetLabelProperties()->SetFontSize(14);
+  if (spec.log_y) chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
   int colour = 0;
   add_curves(chart, spec.curves, 0, colour, false);
   add_curves(chart, spec.right_curves, 1, colour, true);
   style_axis(chart->GetAxis(vtkAxis::BOTTOM), spec.x_label);
   style_axis(chart->GetAxis(vtkAxis::LEFT), spec.y_label);
-  if (spec.y_from_zero) {
+  if (spec.log_y) {
+    // A fixed range from the data: left to choose its own, VTK 9.1's log axis drew its
+    // labels but none of the lines.
+    double low = std::numeric_limits<double>::infinity(), high = 0.0;
+    for (const Curve& c : spec.curves)
+      for (double y : c.y)
+        if (y > 0.0) low = std::min(low, y), high = std::max(high, y);
+    if (high > 0.0) {
+      vtkAxis* axis = chart->GetAxis(vtkAxis::LEFT);
+      axis->SetBehavior(vtkAxis::FIXED);
+      axis->SetUnscaledRange(0.8 * low, 1.25 * high);
+    }
+  } else if (spec.y_from_zero) {
     double high = 0.0;
     for (const Curve& c : spec.curves)
       for (std::size_t k = 0; k < c.y.size(); ++k)

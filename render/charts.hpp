@@ -25,6 +25,7 @@ struct ChartSpec {
   std::string right_label;
   std::vector<Curve> right_curves;
   bool y_from_zero = true;  // the left axis starts at 0 (fractions, masses)
+  bool log_y = false;       // the left axis on a log scale instead (a cooling temperature)
   bool legend_bottom_left = false;  // where the data leave room (the default: top right)
 };
 

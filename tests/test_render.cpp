@@ -148,6 +148,37 @@ TEST(Render, FollowTheDensestRegion) {
   EXPECT_NEAR(densest_height(no_gas, 0.1), 0.5, 0.05);
 }
 
+TEST(Render, ALogAxisDrawsTheCoolingCurve) {
+  // Haff's decay over three decades: on a log axis it is no longer a spike at t = 0.
+  OsmesaWindow window(320, 200);
+  ChartSpec spec;
+  Curve c;
+  for (int k = 0; k <= 50; ++k) {
+    c.x.push_back(0.02 * k);
+    c.y.push_back(0.5 / std::pow(1.0 + 0.02 * k / 0.03, 2));
+  }
+  spec.curves.push_back(c);
+  auto linear = chart_image(window.window(), spec);
+  spec.log_y = true;
+  auto log = chart_image(window.window(), spec);
+  EXPECT_GT(image_difference(log, linear), 0.0);
+  // The line itself, in the first colour of the palette (VTK 9.1 drew a log axis without
+  // its lines until the axis had a fixed range).
+  auto line_pixels = [](vtkImageData* image) {
+    int d[3];
+    image->GetDimensions(d);
+    const int comps = image->GetNumberOfScalarComponents();
+    const auto* px = static_cast<const unsigned char*>(image->GetScalarPointer());
+    long count = 0;
+    for (long k = 0; k < static_cast<long>(d[0]) * d[1]; ++k)
+      count += std::abs(px[k * comps] - 31) < 30 && std::abs(px[k * comps + 1] - 119) < 30 &&
+               std::abs(px[k * comps + 2] - 180) < 30;
+    return count;
+  };
+  EXPECT_GT(line_pixels(log), 100) << "the curve is drawn on the log axis";
+  EXPECT_GT(line_pixels(linear), 100);
+}
+
 TEST(Render, ProfileChartMatchesTheBaseline) {
   OsmesaWindow window(640, 400);
   ChartSpec spec;
