@@ -12,8 +12,9 @@ CountDispersion count_dispersion(const ParticleArrays& p, const Scene& s) {
   return count_dispersion(p, s.domain.width, s.domain.height, kDispersionCellDiameters * s.particles.diameter_m);
 }
 
-CountDispersion count_dispersion(const std::vector<double>& x, const std::vector<double>& y, double width_m,
-                                 double height_m, double cell_side_m) {
+CountDispersion count_dispersion(const ParticleArrays& p, double width_m, double height_m, double cell_side_m) {
+  const std::vector<double>& x = p.x;
+  const std::vector<double>& y = p.y;
   CountDispersion out;
   out.nx = std::max(1, static_cast<int>(std::lround(width_m / cell_side_m)));
   out.ny = std::max(1, static_cast<int>(std::lround(height_m / cell_side_m)));

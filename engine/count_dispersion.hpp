@@ -4,8 +4,6 @@
 // scatter gives 1; hard disks at equilibrium spread more evenly, to the structure factor
 // S(0) (Hansen & McDonald, Theory of Simple Liquids, 2.4); clusters, as in a cooling
 // granular gas (Goldhirsch & Zanetti, PRL 70, 1619, 1993), give many times 1.
-#include <vector>
-
 #include "engine/particles.hpp"
 
 namespace riser {
@@ -22,12 +20,7 @@ struct CountDispersion {
 
 // Cells as near cell_side_m as tile the width x height domain exactly (at least one per
 // axis); particles outside the domain are not counted.
-CountDispersion count_dispersion(const std::vector<double>& x, const std::vector<double>& y, double width_m,
-                                 double height_m, double cell_side_m);
-inline CountDispersion count_dispersion(const ParticleArrays& p, double width_m, double height_m,
-                                        double cell_side_m) {
-  return count_dispersion(p.x, p.y, width_m, height_m, cell_side_m);
-}
+CountDispersion count_dispersion(const ParticleArrays& p, double width_m, double height_m, double cell_side_m);
 // Over a scene's domain in cells of kDispersionCellDiameters: what the outputs and the
 // app report.
 struct Scene;

@@ -140,6 +140,17 @@ void LivePlots::add_trace(const Trace& t) {
   trace_run_ = t.run;
   for (const TracePoint& p : t.points) add_point(p);
   trace_next_ = t.first + t.points.size();
+  if (t.points.empty()) return;
+  for (QLineSeries* series : {temperature_, dispersion_, haff_})
+    if (series->count() > kSeriesPoints) series->removePoints(0, series->count() - kSeriesPoints);
+  // The axes once per fetch (up to 3,000 points after a reset), not once per point.
+  const double t0 = dispersion_->at(0).x(), t1 = std::max(t.points.back().time_s, t0 + 0.1);
+  granular_time_->setRange(t0, t1);
+  dispersion_time_->setRange(t0, t1);
+  // Whole decades, so that the log axis labels its ends.
+  temperature_axis_->setRange(std::pow(10.0, std::floor(std::log10(temperature_min_))),
+                              std::pow(10.0, std::ceil(std::log10(temperature_max_ * 1.0001))));
+  dispersion_axis_->setRange(0.0, 1.1 * dispersion_max_);
 }
 
 void LivePlots::add_point(const TracePoint& p) {
@@ -166,15 +177,6 @@ void LivePlots::add_point(const TracePoint& p) {
   }
   dispersion_->append(p.time_s, p.dispersion);
   dispersion_max_ = std::max(dispersion_max_, p.dispersion);
-  for (QLineSeries* series : {temperature_, dispersion_, haff_})
-    if (series->count() > kSeriesPoints) series->removePoints(0, series->count() - kSeriesPoints);
-  const double t0 = dispersion_->at(0).x();
-  granular_time_->setRange(t0, std::max(p.time_s, t0 + 0.1));
-  dispersion_time_->setRange(t0, std::max(p.time_s, t0 + 0.1));
-  // Whole decades, so that the log axis labels its ends.
-  temperature_axis_->setRange(std::pow(10.0, std::floor(std::log10(temperature_min_))),
-                              std::pow(10.0, std::ceil(std::log10(temperature_max_ * 1.0001))));
-  dispersion_axis_->setRange(0.0, 1.1 * dispersion_max_);
 }
 
 void LivePlots::clear() {
