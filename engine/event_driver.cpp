@@ -463,8 +463,9 @@ void EventDriver::predict(int i) {
 template <class Visit>
 void EventDriver::for_each_cell_within(double x, double y, double reach, Visit&& visit) const {
   if (!std::isfinite(x) || !std::isfinite(y)) return;  // a broken state: the step's checks report it
-  // No reach beyond the domain's size matters (and a huge one must not overflow the index).
-  reach = std::min(std::max(reach, 0.0), 2.0 * (width_ + height_));
+  // No reach beyond the domain's size matters (and a huge one must not overflow the index);
+  // a NaN (times of a broken state) reaches nothing, rather than an undefined cell index.
+  reach = reach > 0.0 ? std::min(reach, 2.0 * (width_ + height_)) : 0.0;
   const double w = grid_.cell_width(), h = grid_.cell_height();
   const int nx = grid_.nx(), ny = grid_.ny();
   // One axis: the cells' range, and for each its index, the image shift that brings the
@@ -968,6 +969,7 @@ void EventDriver::restore(ByteReader& r) {
   r.expect_tag("driver");
   counters_ = r.get<EventCounters>("the event counters");
   now_ = r.get<double>("the event clock");
+  if (!std::isfinite(now_)) r.fail("the event clock", "not a finite time");
   const std::uint8_t rebuild_flag = r.get<std::uint8_t>("the rebuild flag");
   needs_rebuild_ = rebuild_flag != 0;
   velocities_changed_ = rebuild_flag == 2;
@@ -994,9 +996,15 @@ void EventDriver::restore(ByteReader& r) {
   for (const Flight& q : f_)
     if (!slot_ok(q.next) || q.cell < 0 || q.cell >= grid_.cell_count())
       r.fail("the flight records", "a cell or slot out of range");
+  for (const Flight& q : f_)
+    if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.vx) || !std::isfinite(q.vy) ||
+        !std::isfinite(q.t) || !(q.r > 0.0))
+      r.fail("the flight records", "a position, velocity, clock or radius that is no number");
   for (const Prediction& q : pred_)
     if (q.partner < kNoPartner || q.partner >= n || q.cross_dir < 0 || q.cross_dir > 3)
       r.fail("the predictions", "a partner out of range");
+  for (const Prediction& q : pred_)
+    if (std::isnan(q.event_time) || std::isnan(q.cross_time)) r.fail("the predictions", "a time that is no number");
   // Every slot on exactly one list, the list of its own cell (no cycles, no strays).
   std::vector<char> seen(n, 0);
   int listed = 0;
