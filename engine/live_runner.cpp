@@ -6,6 +6,7 @@
 #include "engine/count_dispersion.hpp"
 #include "engine/diagnostics.hpp"
 #include "engine/event_driver.hpp"
+#include "engine/run_recorder.hpp"
 
 namespace riser {
 namespace {
@@ -134,11 +135,19 @@ void LiveRunner::restart_trace() {
 
 void LiveRunner::sample_trace() {
   // A hair of slack: a step's end time is a sum of dt's, not a multiple of the interval.
-  if (sim_->gas() || sim_->particles().empty() || sim_->time() < next_trace_s_ - 1e-9 * kTraceEvery) return;
+  if (sim_->time() < next_trace_s_ - 1e-9 * kTraceEvery) return;
+  // A granular gas of no particles has nothing to plot; a riser starts from its empty tube.
+  if (!sim_->gas() && sim_->particles().empty()) return;
   TracePoint p;
   p.time_s = sim_->time();
   p.temperature_m2_s2 = measure_energy_momentum(sim_->particles()).temperature_m2_s2;
-  p.dispersion = count_dispersion(sim_->particles(), sim_->scene()).index;
+  if (sim_->gas()) {
+    const RiserReading r = read_riser(*sim_);
+    p.pressure_drop_pa = r.section.pressure_drop_pa;
+    p.solids_holdup_kg_m = r.solids_holdup_kg_m;
+  } else {
+    p.dispersion = count_dispersion(sim_->particles(), sim_->scene()).index;
+  }
   p.particle = sim_->live_parameters().particle;
   next_trace_s_ = (std::floor(p.time_s / kTraceEvery + 1e-6) + 1.0) * kTraceEvery;
   std::lock_guard lock(mutex_);

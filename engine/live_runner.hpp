@@ -39,12 +39,17 @@ struct RunnerStatus {
   bool commands_pending = false;
 };
 
-// A run without gas, sampled by the engine every LiveRunner::kTraceEvery of simulated time,
-// so that the live plots' points do not depend on how often the window draws.
+// A run sampled by the engine every LiveRunner::kTraceEvery of simulated time, so that the
+// live plots' points do not depend on how often the window draws.
 struct TracePoint {
   double time_s = 0.0;
   double temperature_m2_s2 = 0.0;  // granular temperature (diagnostics.hpp)
-  double dispersion = 0.0;         // of the counts in cells of ten diameters (count_dispersion.hpp)
+  // Without gas: of the counts in cells of ten diameters (count_dispersion.hpp).
+  double dispersion = 0.0;
+  // With gas: read_riser (run_recorder.hpp), the numbers of timeseries.csv's columns
+  // pressure_drop_pa and solids_holdup_kg_m.
+  double pressure_drop_pa = 0.0;
+  double solids_holdup_kg_m = 0.0;
   CollisionParams particle;        // as applied when sampled
 };
 struct Trace {
@@ -79,7 +84,7 @@ class LiveRunner {
   RunnerStatus status() const;
   const Scene& initial_scene() const { return scene_; }
   // The trace's points from the run's index `from` on, when `run` is the current run;
-  // otherwise all the current run's points that are kept. Empty for a scene with gas.
+  // otherwise all the current run's points that are kept.
   Trace trace_since(std::uint64_t run, std::size_t from) const;
 
   // Blocks until every command posted so far is applied and the engine has finished

@@ -83,6 +83,21 @@ SectionReading read_section(const GasSolver& gas, double y_low, double y_high) {
   return r;
 }
 
+std::array<double, 2> pressure_probes(const Scene& scene) {
+  return scene.output.pressure_probes.value_or(
+      std::array<double, 2>{0.1 * scene.domain.height, 0.9 * scene.domain.height});
+}
+
+RiserReading read_riser(const Simulation& sim) {
+  const auto probes = pressure_probes(sim.scene());
+  RiserReading r;
+  r.section = read_section(*sim.gas(), probes[0], probes[1]);
+  double mass = 0.0;
+  for (double m : sim.particles().mass) mass += m;
+  r.solids_holdup_kg_m = mass / sim.scene().particles.diameter_m;
+  return r;
+}
+
 std::vector<double> lateral_profile(const GasSolver& gas, double y) {
   const RowBlend b = row_blend(gas, y);
   std::vector<double> out(gas.grid().nx);
@@ -275,12 +290,9 @@ void RunRecorder::record_row(const Simulation& sim) {
   if (!sim.gas()) timeseries_ += fmt::format(",{}", count_dispersion(sim.particles(), sim.scene()).index);
   if (const GasSolver* gas = sim.gas()) {
     const Scene& s = sim.scene();
-    const auto probes = s.output.pressure_probes.value_or(
-        std::array<double, 2>{0.1 * s.domain.height, 0.9 * s.domain.height});
-    const SectionReading r = read_section(*gas, probes[0], probes[1]);
-    // Hold-up: the solids mass in the domain per unit slab depth, kg/m.
-    timeseries_ += fmt::format(",{},{},{},{}", r.pressure_drop_pa, r.solids_fraction,
-                               em.mass_kg / s.particles.diameter_m, sim.last_gas_report().solver_residual);
+    const RiserReading r = read_riser(sim);
+    timeseries_ += fmt::format(",{},{},{},{}", r.section.pressure_drop_pa, r.section.solids_fraction,
+                               r.solids_holdup_kg_m, sim.last_gas_report().solver_residual);
     // Solids leaving through the outlet since the last row, per unit slab area.
     const double span = sim.time() - time_at_last_row_;
     const double m = sphere_mass(s.particles.diameter_m, s.particles.density_kg_m3);

@@ -2,6 +2,7 @@
 // The outputs of `riser run` in one directory: timeseries.csv at the scene's interval,
 // particle snapshots when asked, particles.csv and summary.json at the end. Every file is
 // written atomically; statistics are computed only at the instants that are recorded.
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -75,6 +76,19 @@ struct SectionReading {
   double solids_fraction = 0.0;
 };
 SectionReading read_section(const GasSolver& gas, double y_low, double y_high);
+
+// The heights of the section a riser's pressure drop is read across: output.pressure_probes,
+// or 10 % and 90 % of the domain's height (m).
+std::array<double, 2> pressure_probes(const Scene& scene);
+
+// What the riser's time series report at an instant, both timeseries.csv and the app's
+// live plots: read_section between the scene's probes, and the solids hold-up, the mass of
+// the particles per unit slab depth (one diameter), kg/m. The simulation must have gas.
+struct RiserReading {
+  SectionReading section;
+  double solids_holdup_kg_m = 0.0;
+};
+RiserReading read_riser(const Simulation& sim);
 
 // The solids fraction 1 - eps of each column of gas cells at height y (linear between the
 // rows of cell centres around it).

@@ -194,6 +194,26 @@ TEST(Gui, DragAndWheelMoveAndZoomTheMagnifiedWindow) {
   EXPECT_NE(a, w.view_image());
 }
 
+TEST(Gui, ARiserPlotsTheHoldUpAndPressureDropOfItsTimeseries) {
+  // The riser's series come from the engine's trace, a point every 0.01 s of simulated
+  // time however often the window draws, with the pressure drop across the scene's probes
+  // (0.05 and 0.35 m in this preset), as timeseries.csv has them.
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(w.open_preset("riser-section"));
+  EXPECT_TRUE(w.plots()->pressure_drop_name().contains("0.05-0.35 m")) << w.plots()->pressure_drop_name().toStdString();
+  w.runner()->set_stop_time(0.05);
+  w.play();
+  ASSERT_TRUE(process_until([&] { return !w.runner()->status().running && w.runner()->status().steps == 200; }, 60s));
+  ASSERT_TRUE(process_until([&] { w.refresh_from_engine(); return w.plots()->series_points() == 6; }, 5s))
+      << "one point every 0.01 s from 0 to 0.05 s: " << w.plots()->series_points();
+  const Trace trace = w.runner()->trace_since(0, 0);
+  ASSERT_FALSE(trace.points.empty());
+  EXPECT_EQ(w.plots()->latest_pressure_drop(), trace.points.back().pressure_drop_pa);
+  EXPECT_EQ(w.plots()->latest_holdup(), trace.points.back().solids_holdup_kg_m);
+  EXPECT_GT(w.plots()->latest_holdup(), 0.0);
+}
+
 TEST(Gui, AGranularGasPlotsItsTemperatureAndClustering) {
   // Without a gas the riser's profile and hold-up say nothing: the plots switch to the
   // cooling (Haff) and the counts' dispersion, which rises as clusters form.

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "engine/live_runner.hpp"
+#include "engine/run_recorder.hpp"
 #include "engine/scene_loader.hpp"
 #include "scene_builders.hpp"
 
@@ -99,9 +100,33 @@ TEST(LiveRunner, AGranularGasIsSampledEveryHundredthOfASecond) {
   EXPECT_EQ(again.first, 0u);
   ASSERT_EQ(again.points.size(), 1u);
   EXPECT_EQ(again.points[0].time_s, 0.0);
-  // With gas, the plots draw from the snapshots: no trace.
-  LiveRunner riser(mini_riser());
-  EXPECT_TRUE(riser.trace_since(0, 0).points.empty());
+}
+
+TEST(LiveRunner, ARiserIsSampledWithTheNumbersOfItsTimeseries) {
+  // The hold-up and pressure-drop plots get what riser run writes to timeseries.csv
+  // (read_riser, between the scene's probes), every 0.01 s of simulated time: the same
+  // scene stepped here gives the same numbers at the same steps.
+  Scene s = mini_riser();
+  s.output.pressure_probes = std::array<double, 2>{0.02, 0.08};  // not the file's
+  LiveRunner runner(s);  // dt = 0.1 ms
+  runner.set_stop_time(0.03);
+  runner.play();
+  ASSERT_EQ(runner.wait_until(300, 30s).steps, 300u);
+  const Trace trace = runner.trace_since(0, 0);
+  ASSERT_EQ(trace.points.size(), 4u);  // t = 0, 0.01, 0.02, 0.03 s
+  Simulation same(s);
+  for (std::size_t k = 0; k < trace.points.size(); ++k) {
+    const TracePoint& p = trace.points[k];
+    if (k > 0)
+      for (int step = 0; step < 100; ++step) same.step();
+    EXPECT_NEAR(p.time_s, 0.01 * static_cast<double>(k), 1e-12);
+    const RiserReading r = read_riser(same);
+    EXPECT_EQ(p.pressure_drop_pa, r.section.pressure_drop_pa) << "t = " << p.time_s;
+    EXPECT_EQ(p.solids_holdup_kg_m, r.solids_holdup_kg_m) << "t = " << p.time_s;
+  }
+  // Hold-up: the 300 beads of 0.5 mm glass per diameter of depth at the start.
+  EXPECT_NEAR(trace.points[0].solids_holdup_kg_m, 300 * sphere_mass(5e-4, 2620.0) / 5e-4, 1e-12);
+  EXPECT_GT(trace.points.back().pressure_drop_pa, 0.0);  // the gas carries the beads' weight
 }
 
 TEST(LiveRunner, PauseStepResumeAndReset) {

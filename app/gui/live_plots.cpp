@@ -15,8 +15,7 @@
 
 namespace riser::gui {
 namespace {
-constexpr double kSeriesEvery = 0.01;  // s of simulated time between time-series points
-constexpr int kSeriesPoints = 3000;    // the latest 30 s
+constexpr int kSeriesPoints = 3000;  // the latest 30 s of the trace's points
 
 QChartView* make_view(QChart* chart) {
   auto* v = new QChartView(chart);
@@ -64,7 +63,7 @@ LivePlots::LivePlots(QWidget* parent) : QWidget(parent) {
   attach(profile_chart_, profile_y_, Qt::AlignLeft, {profile_});
 
   holdup_ = named_series("hold-up (kg/m)");
-  pressure_ = named_series("pressure drop 10-90 % (Pa)");
+  pressure_ = named_series("\u0394p (Pa)");
   series_chart_ = chart_of("hold-up and pressure drop", {holdup_, pressure_});
   time_axis_ = axis_with<QValueAxis>("t (s)", nullptr);
   holdup_axis_ = axis_with<QValueAxis>("", "%.3g");
@@ -103,15 +102,19 @@ LivePlots::LivePlots(QWidget* parent) : QWidget(parent) {
   clear();
 }
 
-void LivePlots::configure(bool granular, double diameter_m, double haff_number_density_m2) {
+void LivePlots::configure(bool granular, double diameter_m, double haff_number_density_m2,
+                          std::array<double, 2> pressure_probes_m) {
   granular_ = granular;
   diameter_ = diameter_m;
   haff_density_ = haff_number_density_m2;
+  pressure_->setName(QString("\u0394p %1-%2 m (Pa)")
+                         .arg(pressure_probes_m[0], 0, 'g', 3)
+                         .arg(pressure_probes_m[1], 0, 'g', 3));
   profile_view_->setVisible(!granular);
   series_view_->setVisible(!granular);
   temperature_view_->setVisible(granular);
   dispersion_view_->setVisible(granular);
-  clear_granular();
+  clear_trace();
   trace_run_ = ~0ULL;  // a new runner numbers its runs from the start again
   trace_next_ = 0;
 }
@@ -125,26 +128,39 @@ double LivePlots::latest_haff() const { return haff_->count() > 0 ? haff_->at(ha
 double LivePlots::latest_dispersion() const {
   return dispersion_->count() > 0 ? dispersion_->at(dispersion_->count() - 1).y() : 0.0;
 }
+int LivePlots::series_points() const { return static_cast<int>(holdup_->count()); }
+double LivePlots::latest_holdup() const { return holdup_->count() > 0 ? holdup_->at(holdup_->count() - 1).y() : 0.0; }
+double LivePlots::latest_pressure_drop() const {
+  return pressure_->count() > 0 ? pressure_->at(pressure_->count() - 1).y() : 0.0;
+}
+QString LivePlots::pressure_drop_name() const { return pressure_->name(); }
 
-void LivePlots::clear_granular() {
-  temperature_->clear();
-  dispersion_->clear();
-  haff_->clear();
+void LivePlots::clear_trace() {
+  for (QLineSeries* series : {temperature_, dispersion_, haff_, holdup_, pressure_}) series->clear();
   haff_started_ = false;
   temperature_min_ = temperature_max_ = dispersion_max_ = 1.0;
+  holdup_max_ = 1e-12;
+  pressure_min_ = 0.0;
+  pressure_max_ = 1e-12;
 }
 
 void LivePlots::add_trace(const Trace& t) {
-  if (!granular_) return;
-  if (t.run != trace_run_) clear_granular();  // a reset or a new scene: from its t = 0
+  if (t.run != trace_run_) clear_trace();  // a reset or a new scene: from its t = 0
   trace_run_ = t.run;
-  for (const TracePoint& p : t.points) add_point(p);
+  for (const TracePoint& p : t.points) granular_ ? add_granular_point(p) : add_riser_point(p);
   trace_next_ = t.first + t.points.size();
   if (t.points.empty()) return;
-  for (QLineSeries* series : {temperature_, dispersion_, haff_})
+  for (QLineSeries* series : {temperature_, dispersion_, haff_, holdup_, pressure_})
     if (series->count() > kSeriesPoints) series->removePoints(0, series->count() - kSeriesPoints);
   // The axes once per fetch (up to 3,000 points after a reset), not once per point.
-  const double t0 = dispersion_->at(0).x(), t1 = std::max(t.points.back().time_s, t0 + 0.1);
+  const double t0 = (granular_ ? dispersion_ : holdup_)->at(0).x();
+  const double t1 = std::max(t.points.back().time_s, t0 + 0.1);
+  if (!granular_) {
+    time_axis_->setRange(t0, t1);
+    holdup_axis_->setRange(0.0, 1.1 * holdup_max_);
+    pressure_axis_->setRange(std::min(0.0, pressure_min_), 1.1 * pressure_max_);
+    return;
+  }
   granular_time_->setRange(t0, t1);
   dispersion_time_->setRange(t0, t1);
   // Whole decades, so that the log axis labels its ends.
@@ -153,7 +169,15 @@ void LivePlots::add_trace(const Trace& t) {
   dispersion_axis_->setRange(0.0, 1.1 * dispersion_max_);
 }
 
-void LivePlots::add_point(const TracePoint& p) {
+void LivePlots::add_riser_point(const TracePoint& p) {
+  holdup_->append(p.time_s, p.solids_holdup_kg_m);
+  holdup_max_ = std::max(holdup_max_, p.solids_holdup_kg_m);
+  pressure_->append(p.time_s, p.pressure_drop_pa);
+  pressure_min_ = std::min(pressure_min_, p.pressure_drop_pa);
+  pressure_max_ = std::max(pressure_max_, p.pressure_drop_pa);
+}
+
+void LivePlots::add_granular_point(const TracePoint& p) {
   const double temperature = p.temperature_m2_s2;
   // Haff's law holds for smooth disks: with friction (a live mu > 0) it is not drawn.
   const bool smooth = p.particle.mu == 0.0;
@@ -182,15 +206,10 @@ void LivePlots::add_point(const TracePoint& p) {
 void LivePlots::clear() {
   profile_sum_.clear();
   profile_samples_ = 0;
-  last_time_ = last_series_time_ = -1.0;
-  holdup_max_ = 1e-12;
-  pressure_min_ = 0.0;
-  pressure_max_ = 1e-12;
+  last_time_ = -1.0;
   profile_->clear();
-  holdup_->clear();
-  pressure_->clear();
   time_axis_->setRange(0.0, 1.0);
-  clear_granular();
+  clear_trace();
 }
 
 void LivePlots::set_profile_height(double y_m) {
@@ -202,42 +221,16 @@ void LivePlots::set_profile_height(double y_m) {
   profile_chart_->setTitle(QString("solids fraction at y = %1 m (running mean)").arg(y_m, 0, 'g', 3).toHtmlEscaped());
 }
 
-void LivePlots::add(const Snapshot& s, double particle_mass_kg, double depth_m) {
-  if (granular_ || s.time_s <= last_time_) return;  // a granular gas plots the trace
+void LivePlots::add(const Snapshot& s) {
+  if (granular_ || !s.has_gas || s.time_s <= last_time_) return;
   last_time_ = s.time_s;
-  if (s.has_gas) {
-    const SnapshotGas& g = s.gas;
-    const int j = std::clamp(static_cast<int>(profile_height_ / g.dy), 0, g.ny - 1);
-    if (static_cast<int>(profile_sum_.size()) != g.nx) profile_sum_.assign(g.nx, 0.0);
-    for (int i = 0; i < g.nx; ++i) profile_sum_[i] += g.solids_fraction[static_cast<std::size_t>(j) * g.nx + i];
-    profile_dx_ = g.dx;
-    ++profile_samples_;
-    redraw_profile();
-  }
-  if (s.time_s - last_series_time_ < kSeriesEvery) return;
-  last_series_time_ = s.time_s;
-  const double holdup = static_cast<double>(s.particles()) * particle_mass_kg / depth_m;
-  holdup_->append(s.time_s, holdup);
-  holdup_max_ = std::max(holdup_max_, holdup);
-  if (s.has_gas) {
-    const SnapshotGas& g = s.gas;
-    auto row_mean = [&](double y) {
-      const int j = std::clamp(static_cast<int>(y / g.dy), 0, g.ny - 1);
-      double sum = 0.0;
-      for (int i = 0; i < g.nx; ++i) sum += g.pressure[static_cast<std::size_t>(j) * g.nx + i];
-      return sum / g.nx;
-    };
-    const double dp = row_mean(0.1 * s.height_m) - row_mean(0.9 * s.height_m);
-    pressure_->append(s.time_s, dp);
-    pressure_min_ = std::min(pressure_min_, dp);
-    pressure_max_ = std::max(pressure_max_, dp);
-  }
-  if (holdup_->count() > kSeriesPoints) holdup_->removePoints(0, holdup_->count() - kSeriesPoints);
-  if (pressure_->count() > kSeriesPoints) pressure_->removePoints(0, pressure_->count() - kSeriesPoints);
-  const double t0 = holdup_->count() > 0 ? holdup_->at(0).x() : 0.0;
-  time_axis_->setRange(t0, std::max(s.time_s, t0 + 0.1));
-  holdup_axis_->setRange(0.0, 1.1 * holdup_max_);
-  pressure_axis_->setRange(std::min(0.0, pressure_min_), 1.1 * pressure_max_);
+  const SnapshotGas& g = s.gas;
+  const int j = std::clamp(static_cast<int>(profile_height_ / g.dy), 0, g.ny - 1);
+  if (static_cast<int>(profile_sum_.size()) != g.nx) profile_sum_.assign(g.nx, 0.0);
+  for (int i = 0; i < g.nx; ++i) profile_sum_[i] += g.solids_fraction[static_cast<std::size_t>(j) * g.nx + i];
+  profile_dx_ = g.dx;
+  ++profile_samples_;
+  redraw_profile();
 }
 
 void LivePlots::redraw_profile() {

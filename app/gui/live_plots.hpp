@@ -1,9 +1,12 @@
 #pragma once
-// The live plots beside the view (Qt Charts). With a gas, from the snapshots the view
-// draws: the running lateral solids-fraction profile at the chosen height and the hold-up
-// and pressure-drop time series. Without one (a granular gas), from the engine's trace
-// (LiveRunner): the granular temperature on a log scale, with Haff's law, and the counts'
-// dispersion (clusters).
+// The live plots beside the view (Qt Charts). The time series come from the engine's trace
+// (LiveRunner), a point every 0.01 s of simulated time however often the window draws:
+// with a gas the hold-up and the pressure drop across the scene's probes, the numbers of
+// timeseries.csv; without one (a granular gas) the granular temperature on a log scale,
+// with Haff's law, and the counts' dispersion (clusters). The running lateral
+// solids-fraction profile at the chosen height comes from the snapshots the view draws.
+#include <array>
+
 #include <QWidget>
 
 #include "engine/live_runner.hpp"
@@ -21,14 +24,16 @@ class LivePlots : public QWidget {
   Q_OBJECT
  public:
   explicit LivePlots(QWidget* parent = nullptr);
-  // Adds a snapshot (new times only); particle_mass_kg and depth_m give the hold-up.
-  void add(const Snapshot& s, double particle_mass_kg, double depth_m);
+  // Adds a snapshot to the running profile (new times only; with gas).
+  void add(const Snapshot& s);
   void set_profile_height(double y_m);
   // Which charts a scene gets: granular (no gas) or the riser's. In a periodic box without
   // gravity (haff_number_density_m2 > 0) Haff's law is drawn beside the measured
-  // temperature, from the first point and again from each change of e. Kept by clear().
-  void configure(bool granular, double diameter_m, double haff_number_density_m2);
-  // A granular gas's new points; trace_run() and trace_next() say what to ask for.
+  // temperature, from the first point and again from each change of e. A riser's pressure
+  // drop is read between the heights pressure_probes_m (the scene's). Kept by clear().
+  void configure(bool granular, double diameter_m, double haff_number_density_m2,
+                 std::array<double, 2> pressure_probes_m);
+  // The trace's new points; trace_run() and trace_next() say what to ask for.
   void add_trace(const Trace& t);
   std::uint64_t trace_run() const { return trace_run_; }
   std::size_t trace_next() const { return trace_next_; }
@@ -36,6 +41,10 @@ class LivePlots : public QWidget {
   int profile_samples() const { return profile_samples_; }
   // For tests: whether the charts of a gas-less scene show, and their latest points.
   bool showing_granular_gas() const { return granular_; }
+  int series_points() const;  // the riser's hold-up (and pressure drop) points
+  double latest_holdup() const;
+  double latest_pressure_drop() const;
+  QString pressure_drop_name() const;
   int temperature_points() const;
   double latest_dispersion() const;
   int haff_points() const;
@@ -44,8 +53,9 @@ class LivePlots : public QWidget {
 
  private:
   void redraw_profile();
-  void clear_granular();
-  void add_point(const TracePoint& p);
+  void clear_trace();  // the series the trace feeds, from a new run's start
+  void add_granular_point(const TracePoint& p);
+  void add_riser_point(const TracePoint& p);
   std::uint64_t trace_run_ = ~0ULL;  // none yet
   std::size_t trace_next_ = 0;
   QChartView *profile_view_, *series_view_, *temperature_view_, *dispersion_view_;
@@ -65,7 +75,7 @@ class LivePlots : public QWidget {
   std::vector<double> profile_sum_;
   double profile_dx_ = 0.0;
   int profile_samples_ = 0;
-  double profile_height_ = 0.2, last_time_ = -1.0, last_series_time_ = -1.0;
+  double profile_height_ = 0.2, last_time_ = -1.0;
   double holdup_max_ = 1e-12, pressure_min_ = 0.0, pressure_max_ = 1e-12;
 };
 

@@ -32,7 +32,7 @@
 #include "app/gui/live_plots.hpp"
 #include "app/gui/view_thread.hpp"
 #include "app/gui/vtk_view_widget.hpp"
-#include "engine/particles.hpp"
+#include "engine/run_recorder.hpp"
 #include "engine/scene_loader.hpp"
 #include "render/movie.hpp"
 
@@ -320,7 +320,7 @@ bool MainWindow::open_scene(const std::filesystem::path& file, const std::vector
                             scene_.domain.periodic_x() && scene_.domain.periodic_y();
   const double particles = static_cast<double>(runner_->status().particles);
   plots_->configure(granular, scene_.particles.diameter_m,
-                    periodic_box && particles > 1 ? particles / scene_.domain.area() : 0.0);
+                    periodic_box && particles > 1 ? particles / scene_.domain.area() : 0.0, pressure_probes(scene_));
   drawn_serial_ = 0;
   stopped_reported_ = false;
   show_playing(false);
@@ -411,7 +411,7 @@ void MainWindow::refresh_from_engine() {
       fmt::format("t = {:.3f} s   {:.3g} sim-s/s   {} particles   last step {:.2f} ms{}{}", st.time_s, st.rate,
                   st.particles, st.last_step_ms, playing_ ? "" : "   (paused)",
                   st.error.empty() ? "" : "   STOPPED: " + st.error)));
-  // A granular gas's points, sampled by the engine (every 0.01 s of simulated time, however
+  // The time series' points, sampled by the engine (every 0.01 s of simulated time, however
   // often this runs); the engine samples before it publishes the step's snapshot.
   plots_->add_trace(runner_->trace_since(plots_->trace_run(), plots_->trace_next()));
   if (!st.commands_pending && !st.running && !stopped_reported_ && st.steps > 0 && on_stopped &&
@@ -424,8 +424,7 @@ void MainWindow::refresh_from_engine() {
   const auto snapshot = runner_->latest();
   drawn_serial_ = st.snapshot_serial;
   view_thread_->request(snapshot, view_options_, view_widget_->width(), view_widget_->height());
-  plots_->add(*snapshot, sphere_mass(scene_.particles.diameter_m, scene_.particles.density_kg_m3),
-              scene_.particles.diameter_m);
+  plots_->add(*snapshot);
 }
 
 void MainWindow::picture_ready() {
