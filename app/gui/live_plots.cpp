@@ -47,6 +47,16 @@ Axis* axis_with(const QString& title, const char* label_format) {
   return axis;
 }
 
+// The range from lo to hi widened to round numbers, with ticks at round steps (Qt's nice
+// numbers), so that a reader sees 0.1, 0.2, 0.3 and not 0.0797, 0.159, 0.239. Qt aims at
+// the axis's tick count and leaves the count it found, so the aim is set anew each time
+// (about five steps), or the ticks would thin out with every update.
+void set_round_range(QValueAxis* axis, double lo, double hi) {
+  axis->setRange(lo, hi);
+  axis->setTickCount(6);
+  axis->applyNiceNumbers();
+}
+
 // Puts the axis on the chart's side `where` and measures the series along it.
 void attach(QChart* chart, QAbstractAxis* axis, Qt::Alignment where, std::initializer_list<QLineSeries*> series) {
   chart->addAxis(axis, where);
@@ -57,7 +67,7 @@ void attach(QChart* chart, QAbstractAxis* axis, Qt::Alignment where, std::initia
 LivePlots::LivePlots(QWidget* parent) : QWidget(parent) {
   profile_ = named_series("1 - eps");
   profile_chart_ = chart_of("solids fraction across the riser (running mean)", {profile_});
-  profile_x_ = axis_with<QValueAxis>("x (mm)", nullptr);
+  profile_x_ = axis_with<QValueAxis>("x (mm)", "%g");
   profile_y_ = axis_with<QValueAxis>("", "%.3g");
   attach(profile_chart_, profile_x_, Qt::AlignBottom, {profile_});
   attach(profile_chart_, profile_y_, Qt::AlignLeft, {profile_});
@@ -65,12 +75,13 @@ LivePlots::LivePlots(QWidget* parent) : QWidget(parent) {
   holdup_ = named_series("hold-up (kg/m)");
   pressure_ = named_series("\u0394p (Pa)");
   series_chart_ = chart_of("hold-up and pressure drop", {holdup_, pressure_});
-  time_axis_ = axis_with<QValueAxis>("t (s)", nullptr);
+  time_axis_ = axis_with<QValueAxis>("t (s)", "%g");
   holdup_axis_ = axis_with<QValueAxis>("", "%.3g");
   pressure_axis_ = axis_with<QValueAxis>("", "%.3g");
   attach(series_chart_, time_axis_, Qt::AlignBottom, {holdup_, pressure_});
   attach(series_chart_, holdup_axis_, Qt::AlignLeft, {holdup_});
   attach(series_chart_, pressure_axis_, Qt::AlignRight, {pressure_});
+  pressure_axis_->setGridLineVisible(false);  // its round steps are not the hold-up's
 
   // Without a gas: Haff's law is a straight line on log axes at late times, and the
   // dispersion's rise is the clustering instability.
@@ -80,14 +91,14 @@ LivePlots::LivePlots(QWidget* parent) : QWidget(parent) {
   dashed.setStyle(Qt::DashLine);
   haff_->setPen(dashed);
   temperature_chart_ = chart_of("granular temperature <|v - <v>|^2> / 2", {temperature_, haff_});
-  granular_time_ = axis_with<QValueAxis>("t (s)", nullptr);
+  granular_time_ = axis_with<QValueAxis>("t (s)", "%g");
   temperature_axis_ = axis_with<QLogValueAxis>("", "%.0e");
   attach(temperature_chart_, granular_time_, Qt::AlignBottom, {temperature_, haff_});
   attach(temperature_chart_, temperature_axis_, Qt::AlignLeft, {temperature_, haff_});
 
   dispersion_ = named_series("var(N) / mean(N)  (1: random scatter)");
   dispersion_chart_ = chart_of("clustering: count dispersion in cells of 10 d", {dispersion_});
-  dispersion_time_ = axis_with<QValueAxis>("t (s)", nullptr);
+  dispersion_time_ = axis_with<QValueAxis>("t (s)", "%g");
   dispersion_axis_ = axis_with<QValueAxis>("", "%.3g");
   attach(dispersion_chart_, dispersion_time_, Qt::AlignBottom, {dispersion_});
   attach(dispersion_chart_, dispersion_axis_, Qt::AlignLeft, {dispersion_});
@@ -156,17 +167,17 @@ void LivePlots::add_trace(const Trace& t) {
   const double t0 = (granular_ ? dispersion_ : holdup_)->at(0).x();
   const double t1 = std::max(t.points.back().time_s, t0 + 0.1);
   if (!granular_) {
-    time_axis_->setRange(t0, t1);
-    holdup_axis_->setRange(0.0, 1.1 * holdup_max_);
-    pressure_axis_->setRange(std::min(0.0, pressure_min_), 1.1 * pressure_max_);
+    set_round_range(time_axis_, t0, t1);
+    set_round_range(holdup_axis_, 0.0, 1.05 * holdup_max_);
+    set_round_range(pressure_axis_, std::min(0.0, pressure_min_), 1.05 * pressure_max_);
     return;
   }
-  granular_time_->setRange(t0, t1);
-  dispersion_time_->setRange(t0, t1);
+  set_round_range(granular_time_, t0, t1);
+  set_round_range(dispersion_time_, t0, t1);
   // Whole decades, so that the log axis labels its ends.
   temperature_axis_->setRange(std::pow(10.0, std::floor(std::log10(temperature_min_))),
                               std::pow(10.0, std::ceil(std::log10(temperature_max_ * 1.0001))));
-  dispersion_axis_->setRange(0.0, 1.1 * dispersion_max_);
+  set_round_range(dispersion_axis_, 0.0, 1.05 * dispersion_max_);
 }
 
 void LivePlots::add_riser_point(const TracePoint& p) {
@@ -242,8 +253,8 @@ void LivePlots::redraw_profile() {
     high = std::max(high, v);
   }
   profile_->replace(points);
-  profile_x_->setRange(0.0, 1e3 * profile_dx_ * static_cast<double>(profile_sum_.size()));
-  profile_y_->setRange(0.0, 1.15 * high);
+  set_round_range(profile_x_, 0.0, 1e3 * profile_dx_ * static_cast<double>(profile_sum_.size()));
+  set_round_range(profile_y_, 0.0, 1.05 * high);
 }
 
 }  // namespace riser::gui
