@@ -39,6 +39,25 @@ double potential_energy(const ParticleArrays& p, Vec2 gravity) {
   return e;
 }
 
+FallReading read_fall(const ParticleArrays& p, Vec2 gravity, const Domain& domain) {
+  FallReading r;
+  const double g = std::hypot(gravity.x, gravity.y);
+  if (p.size() == 0 || !(g > 0.0)) return r;
+  const Vec2 up{-gravity.x / g, -gravity.y / g};
+  // The lowest corner: the box's extent below the origin along the up direction.
+  const double lowest = std::min(0.0, up.x * domain.width) + std::min(0.0, up.y * domain.height);
+  const EnergyMomentum em = measure_energy_momentum(p);
+  double mass_height = 0.0, potential = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double h = up.x * p.x[i] + up.y * p.y[i] - lowest;
+    mass_height += p.mass[i] * h;
+    potential += p.mass[i] * g * (h - p.radius[i]);
+  }
+  r.height_m = mass_height / em.mass_kg;
+  r.energy_above_floor_j = em.total_j() + potential;
+  return r;
+}
+
 OverlapReport measure_overlap(const ParticleArrays& p, const Domain& domain) {
   OverlapReport rep;
   const int n = static_cast<int>(p.size());

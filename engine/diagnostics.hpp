@@ -23,6 +23,16 @@ EnergyMomentum measure_energy_momentum(const ParticleArrays& p);
 // Gravitational potential energy sum m (-g . r), J.
 double potential_energy(const ParticleArrays& p, Vec2 gravity);
 
+// How a gas-less scene under gravity falls and settles (the app's live plots), with heights
+// along -g from the domain's lowest corner (for gravity along -y: y above the floor).
+struct FallReading {
+  double height_m = 0.0;  // of the centre of mass
+  // Kinetic energy (with spin) plus sum m |g| (h_i - r_i): what the particles could still
+  // lose if each came to rest on the floor. A bouncing ball keeps e^2 of it at a bounce.
+  double energy_above_floor_j = 0.0;
+};
+FallReading read_fall(const ParticleArrays& p, Vec2 gravity, const Domain& domain);
+
 struct OverlapReport {
   double max_depth_m = 0.0;      // deepest pair or wall overlap (0 if none)
   std::int64_t pair_a = -1, pair_b = -1;  // slots of the deepest overlapping pair, if any

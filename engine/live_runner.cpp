@@ -146,7 +146,11 @@ void LiveRunner::sample_trace() {
     p.pressure_drop_pa = r.section.pressure_drop_pa;
     p.solids_holdup_kg_m = r.solids_holdup_kg_m;
   } else {
-    p.dispersion = count_dispersion(sim_->particles(), sim_->scene()).index;
+    const Scene& scene = sim_->scene();
+    p.dispersion = count_dispersion(sim_->particles(), scene).index;
+    const FallReading fall = read_fall(sim_->particles(), scene.gravity_m_s2, scene.domain);
+    p.height_m = fall.height_m;
+    p.energy_above_floor_j = fall.energy_above_floor_j;
   }
   p.particle = sim_->live_parameters().particle;
   next_trace_s_ = (std::floor(p.time_s / kTraceEvery + 1e-6) + 1.0) * kTraceEvery;

@@ -44,8 +44,11 @@ struct RunnerStatus {
 struct TracePoint {
   double time_s = 0.0;
   double temperature_m2_s2 = 0.0;  // granular temperature (diagnostics.hpp)
-  // Without gas: of the counts in cells of ten diameters (count_dispersion.hpp).
+  // Without gas: of the counts in cells of ten diameters (count_dispersion.hpp), and
+  // under gravity read_fall (diagnostics.hpp): how the particles fall and settle.
   double dispersion = 0.0;
+  double height_m = 0.0;
+  double energy_above_floor_j = 0.0;
   // With gas: read_riser (run_recorder.hpp), the numbers of timeseries.csv's columns
   // pressure_drop_pa and solids_holdup_kg_m.
   double pressure_drop_pa = 0.0;

@@ -46,7 +46,8 @@ gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 # among its threads), for the ThreadSanitizer build (make test-tsan).
 add_executable(live_runner_tests test_live_runner.cpp test_threads.cpp)
 target_link_libraries(live_runner_tests PRIVATE riser_engine riser_options GTest::gtest_main)
-target_compile_definitions(live_runner_tests PRIVATE RISER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+target_compile_definitions(live_runner_tests PRIVATE RISER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+                                                     RISER_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
 if(RISER_SANITIZE_THREAD)
   gtest_discover_tests(live_runner_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tsan
                        ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 second_deadlock_stack=1")

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "engine/diagnostics.hpp"
 #include "engine/simulation.hpp"
 #include "scene_builders.hpp"
 
@@ -45,6 +46,29 @@ TEST(BouncingBall, HeightsFallByRestitutionSquared) {
       EXPECT_NEAR(apex[k], expected, tol) << "e = " << e << ", bounce " << k + 1;
     }
   }
+}
+
+TEST(BouncingBall, TheFallReadingMeasuresFromTheFloorAlongGravity) {
+  // By hand: a 0.5 mm glass bead (m = 2620 pi d^3 / 6 = 1.7148e-7 kg) at x = 3 mm,
+  // y = 50 mm, moving at (1, -2) m/s with no spin: 1/2 m v^2 = 4.2870e-7 J, and
+  // m g (h - r) = m 9.81 (0.05 - 0.00025) = 8.3691e-8 J.
+  ParticleArrays p;
+  p.add(0, 0.003, 0.05, 1.0, -2.0, 0.0, 5e-4, 2620.0);
+  const Domain box = test::walled_box(0.01, 0.2).domain;
+  const double m = 2620.0 * 3.14159265358979 * 1.25e-10 / 6.0;
+  FallReading down = read_fall(p, {0.0, -9.81}, box);
+  EXPECT_NEAR(down.height_m, 0.05, 1e-15);
+  EXPECT_NEAR(down.energy_above_floor_j, 0.5 * m * 5.0 + m * 9.81 * (0.05 - 2.5e-4), 1e-18);
+  EXPECT_NEAR(down.energy_above_floor_j, 4.2870e-7 + 8.3691e-8, 1e-11);
+  // Gravity towards +x: the floor is the right side, 7 mm away.
+  const FallReading right = read_fall(p, {9.81, 0.0}, box);
+  EXPECT_NEAR(right.height_m, 0.007, 1e-15);
+  EXPECT_NEAR(right.energy_above_floor_j, 0.5 * m * 5.0 + m * 9.81 * (0.007 - 2.5e-4), 1e-18);
+  // At rest on the floor nothing is left to lose; without gravity nothing is read.
+  p.y[0] = 2.5e-4;
+  p.vx[0] = p.vy[0] = 0.0;
+  EXPECT_NEAR(read_fall(p, {0.0, -9.81}, box).energy_above_floor_j, 0.0, 1e-22);
+  EXPECT_EQ(read_fall(p, {0.0, 0.0}, box).energy_above_floor_j, 0.0);
 }
 
 TEST(BouncingBall, ErrorShrinksWithTheStep) {

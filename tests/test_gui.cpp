@@ -214,6 +214,26 @@ TEST(Gui, ARiserPlotsTheHoldUpAndPressureDropOfItsTimeseries) {
   EXPECT_GT(w.plots()->latest_holdup(), 0.0);
 }
 
+TEST(Gui, ABouncingBallPlotsItsHeightAndTheEnergyItKeepsAtEachBounce) {
+  // Under gravity without a gas the plots show the flights and the energy left to lose,
+  // which keeps e^2 = 0.81 of itself at the first bounce (t = 0.143 s; LiveRunner's test
+  // explains the tolerance).
+  MainWindow w;
+  w.show();
+  ASSERT_TRUE(w.open_preset("bouncing-ball"));
+  EXPECT_EQ(w.plots()->kind(), LivePlots::PlotKind::falling);
+  w.runner()->set_stop_time(0.5);
+  w.play();
+  ASSERT_TRUE(process_until([&] { return !w.runner()->status().running && w.runner()->status().steps == 50000; }, 60s));
+  ASSERT_TRUE(process_until([&] { w.refresh_from_engine(); return w.plots()->energy_points().size() == 51; }, 5s))
+      << "one point every 0.01 s from 0 to 0.5 s: " << w.plots()->energy_points().size();
+  const QList<QPointF> height = w.plots()->height_points(), energy = w.plots()->energy_points();
+  EXPECT_NEAR(height.front().y(), 100.0, 1e-9);  // mm: dropped from 10 cm
+  EXPECT_LT(height[14].y(), 5.0);                 // t = 0.14 s: about to bounce
+  EXPECT_NEAR(energy[14].y() / energy[0].y(), 1.0, 1.2e-3);
+  EXPECT_NEAR(energy[15].y() / energy[14].y(), 0.81, 1.2e-3);
+}
+
 TEST(Gui, AGranularGasPlotsItsTemperatureAndClustering) {
   // Without a gas the riser's profile and hold-up say nothing: the plots switch to the
   // cooling (Haff) and the counts' dispersion, which rises as clusters form.

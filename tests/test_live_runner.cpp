@@ -102,6 +102,35 @@ TEST(LiveRunner, AGranularGasIsSampledEveryHundredthOfASecond) {
   EXPECT_EQ(again.points[0].time_s, 0.0);
 }
 
+TEST(LiveRunner, ABouncingBallKeepsRestitutionSquaredOfItsEnergyAtEachBounce) {
+  // The preset's bead (e = 0.9 on the wall) dropped from 10 cm: its energy above the floor
+  // stays put in flight and keeps e^2 = 0.81 of itself at each bounce (MODEL.md 9), which
+  // the live plots show as equal steps on a log axis. Bounces are 0.13 s or more apart
+  // until 1.5 s, so each falls between two samples 0.01 s apart. In flight the force step
+  // moves the energy by about v dt / h relative (v <= 1.4 m/s, dt = 10 us, h >= 2 cm:
+  // 7e-4), so a ratio of two samples is good to about 1.2e-3.
+  LiveRunner runner(load_scene(std::filesystem::path(RISER_PRESETS_DIR) / "bouncing-ball.toml"));
+  runner.set_stop_time(1.5);
+  runner.play();
+  ASSERT_EQ(runner.wait_until(150000, 60s).steps, 150000u);
+  const Trace trace = runner.trace_since(0, 0);
+  ASSERT_EQ(trace.points.size(), 151u);
+  EXPECT_NEAR(trace.points[0].height_m, 0.1, 1e-12);
+  std::vector<double> drops;
+  for (std::size_t k = 1; k < trace.points.size(); ++k) {
+    const double ratio = trace.points[k].energy_above_floor_j / trace.points[k - 1].energy_above_floor_j;
+    if (ratio < 0.95) {
+      drops.push_back(ratio);
+    } else {
+      EXPECT_NEAR(ratio, 1.0, 1.2e-3) << "in flight at t = " << trace.points[k].time_s;
+    }
+  }
+  // Fall time sqrt(2 h0 / g) = 0.143 s, then flights of 0.286 s times e^n (n = 1, 2, ...):
+  // bounces at 0.143, 0.400, 0.631, 0.839, 1.03, 1.20, 1.35 and 1.48 s.
+  ASSERT_EQ(drops.size(), 8u);
+  for (double ratio : drops) EXPECT_NEAR(ratio, 0.81, 1.2e-3);
+}
+
 TEST(LiveRunner, ARiserIsSampledWithTheNumbersOfItsTimeseries) {
   // The hold-up and pressure-drop plots get what riser run writes to timeseries.csv
   // (read_riser, between the scene's probes), every 0.01 s of simulated time: the same

@@ -57,6 +57,11 @@ void set_round_range(QValueAxis* axis, double lo, double hi) {
   axis->applyNiceNumbers();
 }
 
+// Whole decades around lo to hi (both > 0), so that a log axis labels its ends.
+void set_decades(QLogValueAxis* axis, double lo, double hi) {
+  axis->setRange(std::pow(10.0, std::floor(std::log10(lo))), std::pow(10.0, std::ceil(std::log10(hi * 1.0001))));
+}
+
 // Puts the axis on the chart's side `where` and measures the series along it.
 void attach(QChart* chart, QAbstractAxis* axis, Qt::Alignment where, std::initializer_list<QLineSeries*> series) {
   chart->addAxis(axis, where);
@@ -103,28 +108,51 @@ LivePlots::LivePlots(QWidget* parent) : QWidget(parent) {
   attach(dispersion_chart_, dispersion_time_, Qt::AlignBottom, {dispersion_});
   attach(dispersion_chart_, dispersion_axis_, Qt::AlignLeft, {dispersion_});
 
+  // Under gravity without a gas: a bouncing ball's flights, and its energy, which keeps
+  // e^2 of itself at each bounce: equal steps on a log axis.
+  height_ = named_series("centre of mass above the floor (mm)");
+  height_chart_ = chart_of("height", {height_});
+  height_time_ = axis_with<QValueAxis>("t (s)", "%g");
+  height_axis_ = axis_with<QValueAxis>("", "%.3g");
+  attach(height_chart_, height_time_, Qt::AlignBottom, {height_});
+  attach(height_chart_, height_axis_, Qt::AlignLeft, {height_});
+  energy_ = named_series("kinetic + potential above the floor (J)");
+  energy_chart_ = chart_of("energy left to lose", {energy_});
+  energy_time_ = axis_with<QValueAxis>("t (s)", "%g");
+  energy_axis_ = axis_with<QLogValueAxis>("", "%.0e");
+  attach(energy_chart_, energy_time_, Qt::AlignBottom, {energy_});
+  attach(energy_chart_, energy_axis_, Qt::AlignLeft, {energy_});
+
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   profile_view_ = make_view(profile_chart_);
   series_view_ = make_view(series_chart_);
   temperature_view_ = make_view(temperature_chart_);
   dispersion_view_ = make_view(dispersion_chart_);
-  for (QChartView* v : {profile_view_, series_view_, temperature_view_, dispersion_view_}) layout->addWidget(v, 1);
+  height_view_ = make_view(height_chart_);
+  energy_view_ = make_view(energy_chart_);
+  for (QChartView* v : {profile_view_, series_view_, temperature_view_, dispersion_view_, height_view_, energy_view_})
+    layout->addWidget(v, 1);
+  // The riser's two until configure() says otherwise: six charts at once would ask the
+  // window for more height than a laptop's screen has.
+  for (QChartView* v : {temperature_view_, dispersion_view_, height_view_, energy_view_}) v->setVisible(false);
   clear();
 }
 
-void LivePlots::configure(bool granular, double diameter_m, double haff_number_density_m2,
+void LivePlots::configure(PlotKind kind, double diameter_m, double haff_number_density_m2,
                           std::array<double, 2> pressure_probes_m) {
-  granular_ = granular;
+  kind_ = kind;
   diameter_ = diameter_m;
   haff_density_ = haff_number_density_m2;
   pressure_->setName(QString("\u0394p %1-%2 m (Pa)")
                          .arg(pressure_probes_m[0], 0, 'g', 3)
                          .arg(pressure_probes_m[1], 0, 'g', 3));
-  profile_view_->setVisible(!granular);
-  series_view_->setVisible(!granular);
-  temperature_view_->setVisible(granular);
-  dispersion_view_->setVisible(granular);
+  profile_view_->setVisible(kind == PlotKind::riser);
+  series_view_->setVisible(kind == PlotKind::riser);
+  temperature_view_->setVisible(kind == PlotKind::granular_gas);
+  dispersion_view_->setVisible(kind == PlotKind::granular_gas);
+  height_view_->setVisible(kind == PlotKind::falling);
+  energy_view_->setVisible(kind == PlotKind::falling);
   clear_trace();
   trace_run_ = ~0ULL;  // a new runner numbers its runs from the start again
   trace_next_ = 0;
@@ -145,9 +173,13 @@ double LivePlots::latest_pressure_drop() const {
   return pressure_->count() > 0 ? pressure_->at(pressure_->count() - 1).y() : 0.0;
 }
 QString LivePlots::pressure_drop_name() const { return pressure_->name(); }
+QList<QPointF> LivePlots::energy_points() const { return energy_->points(); }
+QList<QPointF> LivePlots::height_points() const { return height_->points(); }
 
 void LivePlots::clear_trace() {
-  for (QLineSeries* series : {temperature_, dispersion_, haff_, holdup_, pressure_}) series->clear();
+  for (QLineSeries* series : trace_series()) series->clear();
+  energy_min_ = energy_max_ = 1.0;
+  height_max_ = 1e-12;
   haff_started_ = false;
   temperature_min_ = temperature_max_ = dispersion_max_ = 1.0;
   holdup_max_ = 1e-12;
@@ -158,26 +190,53 @@ void LivePlots::clear_trace() {
 void LivePlots::add_trace(const Trace& t) {
   if (t.run != trace_run_) clear_trace();  // a reset or a new scene: from its t = 0
   trace_run_ = t.run;
-  for (const TracePoint& p : t.points) granular_ ? add_granular_point(p) : add_riser_point(p);
+  for (const TracePoint& p : t.points) {
+    switch (kind_) {
+      case PlotKind::riser: add_riser_point(p); break;
+      case PlotKind::granular_gas: add_granular_point(p); break;
+      case PlotKind::falling: add_falling_point(p); break;
+    }
+  }
   trace_next_ = t.first + t.points.size();
   if (t.points.empty()) return;
-  for (QLineSeries* series : {temperature_, dispersion_, haff_, holdup_, pressure_})
+  for (QLineSeries* series : trace_series())
     if (series->count() > kSeriesPoints) series->removePoints(0, series->count() - kSeriesPoints);
   // The axes once per fetch (up to 3,000 points after a reset), not once per point.
-  const double t0 = (granular_ ? dispersion_ : holdup_)->at(0).x();
-  const double t1 = std::max(t.points.back().time_s, t0 + 0.1);
-  if (!granular_) {
-    set_round_range(time_axis_, t0, t1);
-    set_round_range(holdup_axis_, 0.0, 1.05 * holdup_max_);
-    set_round_range(pressure_axis_, std::min(0.0, pressure_min_), 1.05 * pressure_max_);
-    return;
+  const double t1 = t.points.back().time_s;
+  auto set_time = [&](QLineSeries* first, QValueAxis* axis) {
+    const double t0 = first->at(0).x();
+    set_round_range(axis, t0, std::max(t1, t0 + 0.1));
+  };
+  switch (kind_) {
+    case PlotKind::riser:
+      set_time(holdup_, time_axis_);
+      set_round_range(holdup_axis_, 0.0, 1.05 * holdup_max_);
+      set_round_range(pressure_axis_, std::min(0.0, pressure_min_), 1.05 * pressure_max_);
+      break;
+    case PlotKind::granular_gas:
+      set_time(dispersion_, granular_time_);
+      set_time(dispersion_, dispersion_time_);
+      set_decades(temperature_axis_, temperature_min_, temperature_max_);
+      set_round_range(dispersion_axis_, 0.0, 1.05 * dispersion_max_);
+      break;
+    case PlotKind::falling:
+      set_time(height_, height_time_);
+      set_time(height_, energy_time_);
+      set_round_range(height_axis_, 0.0, 1.05 * height_max_);
+      set_decades(energy_axis_, energy_min_, energy_max_);
+      break;
   }
-  set_round_range(granular_time_, t0, t1);
-  set_round_range(dispersion_time_, t0, t1);
-  // Whole decades, so that the log axis labels its ends.
-  temperature_axis_->setRange(std::pow(10.0, std::floor(std::log10(temperature_min_))),
-                              std::pow(10.0, std::ceil(std::log10(temperature_max_ * 1.0001))));
-  set_round_range(dispersion_axis_, 0.0, 1.05 * dispersion_max_);
+}
+
+void LivePlots::add_falling_point(const TracePoint& p) {
+  height_->append(p.time_s, 1e3 * p.height_m);
+  height_max_ = std::max(height_max_, 1e3 * p.height_m);
+  const double energy = p.energy_above_floor_j;
+  if (energy > 0.0) {  // a log axis has no place for zero
+    energy_->append(p.time_s, energy);
+    energy_min_ = energy_->count() == 1 ? energy : std::min(energy_min_, energy);
+    energy_max_ = energy_->count() == 1 ? energy : std::max(energy_max_, energy);
+  }
 }
 
 void LivePlots::add_riser_point(const TracePoint& p) {
@@ -233,7 +292,7 @@ void LivePlots::set_profile_height(double y_m) {
 }
 
 void LivePlots::add(const Snapshot& s) {
-  if (granular_ || !s.has_gas || s.time_s <= last_time_) return;
+  if (kind_ != PlotKind::riser || !s.has_gas || s.time_s <= last_time_) return;
   last_time_ = s.time_s;
   const SnapshotGas& g = s.gas;
   const int j = std::clamp(static_cast<int>(profile_height_ / g.dy), 0, g.ny - 1);
