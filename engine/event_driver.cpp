@@ -351,6 +351,11 @@ void EventDriver::link_cells(bool prune) {
     largest_radius_ = *std::max_element(part_radius_.begin(), part_radius_.end());
     fastest_ = *std::max_element(part_speed_.begin(), part_speed_.end());
   }
+  // The searches of a pruned step (for_each_cell_within) may reach across the whole grid.
+  occupied_.clear();
+  if (prune)
+    for (int c = 0; c < cells; ++c)
+      if (head_[c] >= 0) occupied_.push_back(c);
 }
 
 void EventDriver::consider(int i, int partner, double time) {
@@ -489,6 +494,32 @@ void EventDriver::for_each_cell_within(double x, double y, double reach, Visit&&
     gap = std::max({lo - p, p - hi, 0.0});
   };
   const Span cols = span(x, w, nx, periodic_x_), rows = span(y, h, ny, periodic_y_);
+  const double span_cells = (rows.last - rows.first + 1.0) * (cols.last - cols.first + 1.0);
+  if (span_cells > 2.0 * static_cast<double>(occupied_.size()) + 64.0 && fixed_cells_) {
+    // A reach of many cells (a particle far faster than the rest, or a broken state's
+    // speeds): walking every cell of the span would cost more than the particles
+    // themselves, and an event cap of a million such searches would be a hang. The
+    // occupied cells instead, each at every image within the span.
+    auto first_image = [](const Span& sp, int index, int count, bool periodic) {
+      if (!periodic) return index >= sp.first && index <= sp.last ? index : sp.last + 1;
+      return sp.first + ((index - sp.first) % count + count) % count;
+    };
+    for (int cell : occupied_) {
+      const int row0 = grid_.row(cell), column0 = cell - row0 * nx;
+      for (int vr = first_image(rows, row0, ny, periodic_y_); vr <= rows.last; vr += ny) {
+        int row;
+        double shift_y, gap_y;
+        place(vr, ny, h, height_, y, periodic_y_, row_edge_, row, shift_y, gap_y);
+        for (int vc = first_image(cols, column0, nx, periodic_x_); vc <= cols.last; vc += nx) {
+          int column;
+          double shift_x, gap_x;
+          place(vc, nx, w, width_, x, periodic_x_, column_edge_, column, shift_x, gap_x);
+          visit(cell, shift_x, shift_y, std::max(gap_x, gap_y), vc, vr);
+        }
+      }
+    }
+    return;
+  }
   for (int vr = rows.first; vr <= rows.last; ++vr) {
     int row;
     double shift_y, gap_y;
@@ -606,6 +637,7 @@ void EventDriver::prepare(double t_end) {
   looking_ahead_ = p_.size() >= settings_.look_ahead_particles && head_.size() >= 3;
   prepared_ = true;
   prepared_for_ = t_end;
+  step_start_ = now_;
 }
 
 void EventDriver::process_events(double t_end) {
@@ -935,11 +967,30 @@ void EventDriver::synchronize(double t) {
 void EventDriver::fail(const std::string& why, int particle) const {
   const Flight& q = f_[particle];
   const double dt = now_ - q.t;
+  const std::string where = fmt::format("at t = {:.9g} s {} near particle id {} at ({:.6g}, {:.6g}) m.", now_, why,
+                                        p_.id[particle], q.x + q.vx * dt, q.y + q.vy * dt);
+  // A particle that crosses the whole domain within the step (a mistyped velocity, or a
+  // step far too long for the speeds) makes events without end as surely as a collapse.
+  int fastest = 0;
+  double top = 0.0;
+  for (int i = 0; i < static_cast<int>(f_.size()); ++i) {
+    const double v = std::hypot(f_[i].vx, f_[i].vy);
+    if (v > top) {
+      top = v;
+      fastest = i;
+    }
+  }
+  const double crossings = top * (prepared_for_ - step_start_) / (width_ + height_);
+  if (crossings > 1.0)
+    throw StepFailure(fmt::format(
+        "{} The fastest particle, id {}, moves at {:.3g} m/s and goes {:.3g} times the domain's width plus "
+        "height in this step of {:.3g} s: if that speed is not meant, check the particle's velocity (the "
+        "scene's particles, or the checkpoint); if it is, shorten time.dt or raise engine.max_events_per_step.",
+        where, p_.id[fastest], top, crossings, prepared_for_ - step_start_));
   throw StepFailure(fmt::format(
-      "at t = {:.9g} s {} near particle id {} at ({:.6g}, {:.6g}) m. This is most likely "
-      "inelastic collapse: set collision.collapse_model = \"tc\" (now \"{}\") or raise "
+      "{} This is most likely inelastic collapse: set collision.collapse_model = \"tc\" (now \"{}\") or raise "
       "collision.tc (now {:g} s); if the burst is genuine, raise engine.max_events_per_step.",
-      now_, why, p_.id[particle], q.x + q.vx * dt, q.y + q.vy * dt,
+      where,
       settings_.remedy.model == CollapseModel::none
           ? "none"
           : (settings_.remedy.model == CollapseModel::tc ? "tc" : "normal_speed"),

@@ -294,6 +294,7 @@ class EventDriver {
   // radius) from cell_of_.
   void link_cells(bool prune);
   std::vector<int> cell_of_;          // each slot's cell at the rebuild
+  std::vector<int> occupied_;         // a pruned rebuild's occupied cells, in order
   std::vector<int> cell_split_;       // the cell ranges of the threads' links
   std::vector<double> part_radius_;   // the largest radius of each range
   std::vector<double> part_speed_;    // and the largest speed, when pruning
@@ -312,6 +313,7 @@ class EventDriver {
   std::vector<double> keys_;  // scratch for building heap_
   bool prepared_ = false;     // heap_ holds the events up to prepared_for_, not yet run
   double prepared_for_ = 0.0;
+  double step_start_ = 0.0;   // the clock when the step was prepared (for diagnostics)
   WorkerPool* pool_ = nullptr;  // shares the rebuild's predictions; null: the caller alone
   EventCounters counters_;
   double now_ = 0.0;

@@ -23,7 +23,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const riser::CheckpointScene source = riser::load_scene_source(r);
     riser::Scene scene = riser::parse_scene(source.text, source.source, "/nonexistent", source.overrides);
     scene.engine.threads = 1;
-    scene.engine.max_events_per_step = 100000;  // a capped step in a second, not in fifteen
+    // A capped step in a second under the sanitizers, not in fifteen: a mutated speed that
+    // crosses the domain millions of times a step makes every event search the whole grid
+    // (fuzz/seeds/README.md, fast-particle).
+    scene.engine.max_events_per_step = 10000;
     riser::Simulation sim(scene, r);
     sim.step();
   } catch (const riser::CheckpointError&) {

@@ -376,6 +376,54 @@ TEST(EventDriver, StepOverTheEventCapStopsWithDiagnostic) {
   }
 }
 
+TEST(EventDriver, StepOverTheCapNamesAParticleThatCrossesTheDomainInTheStep) {
+  // A mistyped velocity (1.4e6 m/s for 1.4) bounces between the walls 10^5 times in a step
+  // of 1 ms: the cap says so, instead of blaming an inelastic collapse.
+  Scene s = test::walled_box(0.01, 0.01);
+  s.particles.list = {{0.003, 0.005, 0.0, 0.0, 0.0}, {0.007, 0.005, 0.0, 1.4e6, 0.0}};
+  s.gravity_m_s2 = {0.0, -9.81};
+  s.engine.max_events_per_step = 1000;
+  s.dt_s = 1e-3;
+  Simulation sim(s);
+  try {
+    sim.step();
+    FAIL() << "the step finished despite the cap";
+  } catch (const StepFailure& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("The fastest particle, id 1, moves at 1.4e+06 m/s and goes 7e+04 times the domain's width "
+                        "plus height in this step of 0.001 s"),
+              std::string::npos)
+        << what;
+    EXPECT_EQ(what.find("inelastic collapse"), std::string::npos) << what;
+  }
+}
+
+TEST(EventDriver, AFastParticleFindsItsPartnerAcrossPeriodicImagesInAWideSearch) {
+  // Under gravity a step crosses no cells and each search reaches as far as anyone can fly
+  // in it: here 0.1 m, two periods of a 5 cm box of 40,000 cells holding two particles,
+  // where the search walks the occupied cells and their images, not every cell in reach.
+  // Bead A (x = 30 mm, 100 m/s) wraps around and hits B (x = 10 mm, at rest) after
+  // 29.5 mm: elastic and smooth, they swap. B then wraps and hits A from behind after
+  // 49 mm, at 0.785 ms, and A leaves at 100 m/s for the rest of the step.
+  Scene s = test::walled_box(0.05, 0.02);
+  s.domain.sides[static_cast<int>(Side::left)] = BoundaryKind::periodic;
+  s.domain.sides[static_cast<int>(Side::right)] = BoundaryKind::periodic;
+  s.particles.list = {{0.03, 0.01, 100.0, 0.0, 0.0}, {0.01, 0.01, 0.0, 0.0, 0.0}};
+  s.particle_collision = {1.0, 0.0, 0.0};
+  s.gravity_m_s2 = {0.0, -9.81};
+  s.engine.cell_size_m = 5e-4;
+  s.dt_s = 1e-3;
+  Simulation sim(s);
+  sim.step();
+  EXPECT_EQ(sim.event_counters().collisions_pp, 2u);
+  const ParticleArrays& p = sim.particles();
+  const std::size_t a = p.id[0] == 0 ? 0 : 1, b = 1 - a;
+  EXPECT_NEAR(p.vx[a], 100.0, 1e-9);
+  EXPECT_NEAR(p.vx[b], 0.0, 1e-9);
+  EXPECT_NEAR(p.x[a], 0.0095 + 100.0 * (1e-3 - 7.85e-4), 1e-9);
+  EXPECT_NEAR(p.x[b], 0.009, 1e-9);
+}
+
 TEST(EventDriver, TcModelEndsTheBurstAndCountsIt) {
   Simulation sim(collapsing_triplet(CollapseModel::tc, 30));
   sim.step();  // finishes under the same cap
