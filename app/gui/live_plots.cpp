@@ -67,6 +67,17 @@ void attach(QChart* chart, QAbstractAxis* axis, Qt::Alignment where, std::initia
   chart->addAxis(axis, where);
   for (QLineSeries* s : series) s->attachAxis(axis);
 }
+// A chart of one series against time: the time along the bottom, the value on the left.
+template <class ValueAxis>
+QChart* chart_against_time(const QString& title, QLineSeries* series, const char* value_format,
+                           QValueAxis*& time_axis, ValueAxis*& value_axis) {
+  QChart* chart = chart_of(title, {series});
+  time_axis = axis_with<QValueAxis>("t (s)", "%g");
+  value_axis = axis_with<ValueAxis>("", value_format);
+  attach(chart, time_axis, Qt::AlignBottom, {series});
+  attach(chart, value_axis, Qt::AlignLeft, {series});
+  return chart;
+}
 }  // namespace
 
 LivePlots::LivePlots(QWidget* parent) : QWidget(parent) {
@@ -102,26 +113,15 @@ LivePlots::LivePlots(QWidget* parent) : QWidget(parent) {
   attach(temperature_chart_, temperature_axis_, Qt::AlignLeft, {temperature_, haff_});
 
   dispersion_ = named_series("var(N) / mean(N)  (1: random scatter)");
-  dispersion_chart_ = chart_of("clustering: count dispersion in cells of 10 d", {dispersion_});
-  dispersion_time_ = axis_with<QValueAxis>("t (s)", "%g");
-  dispersion_axis_ = axis_with<QValueAxis>("", "%.3g");
-  attach(dispersion_chart_, dispersion_time_, Qt::AlignBottom, {dispersion_});
-  attach(dispersion_chart_, dispersion_axis_, Qt::AlignLeft, {dispersion_});
+  dispersion_chart_ = chart_against_time("clustering: count dispersion in cells of 10 d", dispersion_, "%.3g",
+                                         dispersion_time_, dispersion_axis_);
 
   // Under gravity without a gas: a bouncing ball's flights, and its energy, which keeps
   // e^2 of itself at each bounce: equal steps on a log axis.
   height_ = named_series("centre of mass above the floor (mm)");
-  height_chart_ = chart_of("height", {height_});
-  height_time_ = axis_with<QValueAxis>("t (s)", "%g");
-  height_axis_ = axis_with<QValueAxis>("", "%.3g");
-  attach(height_chart_, height_time_, Qt::AlignBottom, {height_});
-  attach(height_chart_, height_axis_, Qt::AlignLeft, {height_});
+  height_chart_ = chart_against_time("height", height_, "%.3g", height_time_, height_axis_);
   energy_ = named_series("kinetic + potential above the floor (J)");
-  energy_chart_ = chart_of("energy left to lose", {energy_});
-  energy_time_ = axis_with<QValueAxis>("t (s)", "%g");
-  energy_axis_ = axis_with<QLogValueAxis>("", "%.0e");
-  attach(energy_chart_, energy_time_, Qt::AlignBottom, {energy_});
-  attach(energy_chart_, energy_axis_, Qt::AlignLeft, {energy_});
+  energy_chart_ = chart_against_time("energy left to lose", energy_, "%.0e", energy_time_, energy_axis_);
 
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
