@@ -75,12 +75,18 @@ render::ChartSpec axial_chart(const PlotOptions& o) {
 render::ChartSpec timeseries_chart(PlotOptions o) {
   if (o.left.empty() || o.right.empty()) {
     const render::CsvTable first = render::read_csv(fs::path(o.runs.front()) / "timeseries.csv");
-    const bool riser = first.has("solids_holdup_kg_m");
+    // A riser's hold-up and pressure drop; under gravity without gas the energy left to
+    // lose and the height; a free granular gas's temperature and clustering.
+    const bool riser = first.has("solids_holdup_kg_m"), falling = first.has("energy_above_floor_j");
     if (o.left.empty()) {
-      o.left = riser ? "solids_holdup_kg_m" : "granular_temperature_m2_s2";
-      o.log_left = o.log_left || !riser;  // a cooling gas spans decades (Haff: 1 / t^2)
+      o.left = riser ? "solids_holdup_kg_m" : falling ? "energy_above_floor_j" : "granular_temperature_m2_s2";
+      o.log_left = o.log_left || !riser;  // both span decades (Haff: 1 / t^2; a bounce: e^2)
     }
-    if (o.right.empty()) o.right = riser ? "pressure_drop_pa" : first.has("count_dispersion") ? "count_dispersion" : "none";
+    if (o.right.empty())
+      o.right = riser                            ? "pressure_drop_pa"
+                : falling                        ? "height_m"
+                : first.has("count_dispersion") ? "count_dispersion"
+                                                 : "none";
   }
   render::ChartSpec spec;
   spec.title = o.title.empty() ? fmt::format("{} (solid) and {} (dashed)", o.left, o.right) : o.title;
@@ -197,7 +203,7 @@ CLI::App* add_plot_command(CLI::App& app, PlotOptions& o) {
   cmd->add_option("--height", o.height_m, "profile: the height of the profile in m (default 0.2)");
   cmd->add_option("--left", o.left,
                   "timeseries: column on the left axis (default solids_holdup_kg_m with a gas, "
-                  "granular_temperature_m2_s2 without)");
+                  "energy_above_floor_j without one under gravity, granular_temperature_m2_s2 otherwise)");
   cmd->add_flag("--log-left", o.log_left,
                "timeseries: the left axis on a log scale (the default for a run without gas)");
   cmd->add_option("--index", o.index, "snapshot: which particles_NNNNN.csv (default: the last)");
@@ -206,7 +212,7 @@ CLI::App* add_plot_command(CLI::App& app, PlotOptions& o) {
   cmd->add_option("--zoom-at", o.zoom_at, "snapshot: height (m) of the magnified window (default: the densest)");
   cmd->add_option("--right", o.right,
                   "timeseries: column on the right axis, or none (default pressure_drop_pa with a gas, "
-                  "count_dispersion without)");
+                  "height_m without one under gravity, count_dispersion otherwise)");
   return cmd;
 }
 

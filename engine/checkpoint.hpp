@@ -15,7 +15,8 @@
 
 namespace riser {
 
-inline constexpr std::uint32_t kCheckpointVersion = 3;  // 2: the pressure-correction factor; 3: count_dispersion
+// 2: the pressure-correction factor; 3: count_dispersion; 4: height_m, energy_above_floor_j.
+inline constexpr std::uint32_t kCheckpointVersion = 4;
 
 // What a resumed run needs to rebuild its scene: the scene file's text, where it was (for
 // messages and relative paths) and the overrides it was run with.

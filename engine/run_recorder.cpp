@@ -48,6 +48,12 @@ std::string gas_fields_csv(const GasSolver& gas) {
 
 namespace {
 
+// Whether a run gets the fall's columns: no gas, and gravity.
+bool falls(const Simulation& sim) {
+  const Vec2 g = sim.scene().gravity_m_s2;
+  return !sim.gas() && (g.x != 0.0 || g.y != 0.0);
+}
+
 // The two rows of cell centres around height y and the weight of the upper one.
 struct RowBlend {
   int lower, upper;
@@ -197,6 +203,9 @@ RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir
   // Without a gas grid there are no clusters to find (MODEL.md 8); the counts' dispersion
   // measures clustering instead (count_dispersion.hpp).
   if (!sim.gas()) timeseries_ += ",count_dispersion";
+  // Under gravity without a gas: how the particles fall and settle (read_fall), as the app
+  // plots them.
+  if (falls(sim)) timeseries_ += ",height_m,energy_above_floor_j";
   if (sim.gas() && s.statistics.enabled) {
     timeseries_ += ",clusters";
     for (int b = 0; b < kAxialBands; ++b) timeseries_ += fmt::format(",solids_fraction_band{}", b);
@@ -288,6 +297,10 @@ void RunRecorder::record_row(const Simulation& sim) {
                              em.momentum.x, em.momentum.y, c.collisions_pp, c.collisions_pw,
                              c.collapse_remedies, sim.particles_removed(), sim.particles_fed());
   if (!sim.gas()) timeseries_ += fmt::format(",{}", count_dispersion(sim.particles(), sim.scene()).index);
+  if (falls(sim)) {
+    const FallReading fall = read_fall(sim.particles(), sim.scene().gravity_m_s2, sim.scene().domain);
+    timeseries_ += fmt::format(",{},{}", fall.height_m, fall.energy_above_floor_j);
+  }
   if (const GasSolver* gas = sim.gas()) {
     const Scene& s = sim.scene();
     const RiserReading r = read_riser(sim);

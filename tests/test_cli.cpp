@@ -380,6 +380,34 @@ TEST(CliRender, PlotsOfRunOutputs) {
   EXPECT_NE(bad.output.find("no_such_column"), std::string::npos) << bad.output;
 }
 
+TEST(CliRender, ABouncingBallRecordsAndPlotsTheEnergyItKeepsAtEachBounce) {
+  // Under gravity without a gas, timeseries.csv has the height and the energy above the
+  // floor; the preset's bead (e = 0.9) bounces at 0.143 s and keeps e^2 = 0.81 of it (the
+  // rows are 1 ms apart; LiveRunner's test explains the tolerance). The plot's defaults
+  // follow.
+  const auto run = temp_dir("plot_ball");
+  ASSERT_EQ(riser("run " + std::string(RISER_PRESETS_DIR) + "/bouncing-ball.toml --until 0.3 -q --out " +
+                  run.string()).status, 0);
+  std::ifstream ts(run / "timeseries.csv");
+  std::string header, line;
+  std::getline(ts, header);
+  ASSERT_NE(header.find(",height_m,energy_above_floor_j"), std::string::npos) << header;
+  std::vector<double> time, energy;
+  while (std::getline(ts, line)) {
+    time.push_back(std::stod(line.substr(0, line.find(','))));
+    energy.push_back(std::stod(line.substr(line.rfind(',') + 1)));
+  }
+  ASSERT_GT(time.size(), 150u);
+  EXPECT_NEAR(time[140], 0.140, 1e-12);
+  EXPECT_NEAR(time[146], 0.146, 1e-12);
+  EXPECT_NEAR(energy[146] / energy[140], 0.81, 1.2e-3);
+  EXPECT_NEAR(energy[140] / energy[0], 1.0, 1.2e-3);
+  const fs::path png = run / "ts.png";
+  const auto r = riser("plot timeseries " + run.string() + " -o " + png.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_GT(fs::file_size(png), 2000u);
+}
+
 TEST(CliRender, AGranularGasPlotsItsTemperatureAndDispersionByDefault) {
   // A run without gas has no hold-up or pressure drop: the defaults follow what it has.
   const auto run = temp_dir("plot_gas");
