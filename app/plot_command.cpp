@@ -18,6 +18,7 @@
 #include "render/image_io.hpp"
 #include "render/osmesa_window.hpp"
 #include "render/riser_view.hpp"
+#include "engine/run_recorder.hpp"
 #include "engine/scene_loader.hpp"
 #include "engine/snapshot.hpp"
 
@@ -89,10 +90,17 @@ render::ChartSpec timeseries_chart(PlotOptions o) {
                                                  : "none";
   }
   render::ChartSpec spec;
-  spec.title = o.title.empty() ? fmt::format("{} (solid) and {} (dashed)", o.left, o.right) : o.title;
+  const std::string left = timeseries_column_label(o.left), right = timeseries_column_label(o.right);
+  // The title names the two without their units, which the axes carry.
+  auto without_unit = [](const std::string& label) {
+    const auto cut = label.rfind(" (");
+    return label.back() == ')' && cut != std::string::npos ? label.substr(0, cut) : label;
+  };
+  spec.title = o.title.empty() ? fmt::format("{} (solid) and {} (dashed)", without_unit(left), without_unit(right))
+                               : o.title;
   spec.x_label = "time (s)";
-  spec.y_label = o.left;
-  spec.right_label = o.right;
+  spec.y_label = left;
+  spec.right_label = right;
   spec.y_from_zero = true;
   spec.log_y = o.log_left;
   for (std::size_t k = 0; k < o.runs.size(); ++k) {
@@ -100,9 +108,9 @@ render::ChartSpec timeseries_chart(PlotOptions o) {
     const std::string label = k < o.labels.size() ? o.labels[k] : label_of(o.runs[k]);
     spec.curves.push_back({label, t.column("time_s"), t.column(o.left), {}});
     if (!o.right.empty() && o.right != "none")
-      spec.right_curves.push_back({label + " (" + o.right + ")", t.column("time_s"), t.column(o.right), {}});
+      spec.right_curves.push_back({label + " (" + without_unit(right) + ")", t.column("time_s"), t.column(o.right), {}});
   }
-  if (o.right.empty() || o.right == "none") spec.title = o.title.empty() ? o.left : o.title;
+  if (o.right.empty() || o.right == "none") spec.title = o.title.empty() ? without_unit(left) : o.title;
   return spec;
 }
 

@@ -89,6 +89,38 @@ SectionReading read_section(const GasSolver& gas, double y_low, double y_high) {
   return r;
 }
 
+std::string timeseries_column_label(const std::string& column) {
+  static const std::pair<const char*, const char*> kLabels[] = {
+      {"time_s", "time (s)"},
+      {"particles", "particles in the domain"},
+      {"kinetic_translational_j", "translational kinetic energy (J)"},
+      {"kinetic_rotational_j", "rotational kinetic energy (J)"},
+      {"granular_temperature_m2_s2", "granular temperature (m^2/s^2)"},
+      {"momentum_x_kg_m_s", "momentum along x (kg m/s)"},
+      {"momentum_y_kg_m_s", "momentum along y (kg m/s)"},
+      {"collisions_pp", "particle-particle collisions so far"},
+      {"collisions_pw", "particle-wall collisions so far"},
+      {"collapse_remedies", "collapse remedies so far"},
+      {"particles_removed", "particles removed so far"},
+      {"particles_fed", "particles fed so far"},
+      {"count_dispersion", "count dispersion var(N) / mean(N)"},
+      {"height_m", "height of the centre of mass (m)"},
+      {"energy_above_floor_j", "energy above the floor (J)"},
+      {"pressure_drop_pa", "pressure drop (Pa)"},
+      {"solids_fraction", "solids fraction 1 - eps between the probes"},
+      {"solids_holdup_kg_m", "solids hold-up (kg/m)"},
+      {"gas_solver_residual", "gas solver residual"},
+      {"mass_flux_out_kg_m2_s", "solids flux out (kg/m^2 s)"},
+      {"clusters", "clusters in the riser"},
+  };
+  for (const auto& [name, label] : kLabels)
+    if (column == name) return label;
+  const std::string band = "solids_fraction_band";
+  if (column.rfind(band, 0) == 0 && column.size() > band.size())
+    return fmt::format("solids fraction 1 - eps in height band {} (0: the bottom)", column.substr(band.size()));
+  return column;
+}
+
 std::array<double, 2> pressure_probes(const Scene& scene) {
   return scene.output.pressure_probes.value_or(
       std::array<double, 2>{0.1 * scene.domain.height, 0.9 * scene.domain.height});

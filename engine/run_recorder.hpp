@@ -63,6 +63,10 @@ class RunRecorder {
   std::string timeseries_;
 };
 
+// What a column of timeseries.csv holds, in words and units, for the axes of a plot
+// ("solids_holdup_kg_m": "solids hold-up (kg/m)"); an unknown name is returned as it is.
+std::string timeseries_column_label(const std::string& column);
+
 // particles.csv text: id, x, y, vx, vy, omega (round-trip precision).
 std::string particles_csv(const ParticleArrays& p);
 

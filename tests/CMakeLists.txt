@@ -32,7 +32,7 @@ target_compile_definitions(engine_tests PRIVATE RISER_PRESETS_DIR="${PROJECT_SOU
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(cli_tests test_cli.cpp)
-target_link_libraries(cli_tests PRIVATE riser_options GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(cli_tests PRIVATE riser_engine riser_options GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE RISER_CLI="$<TARGET_FILE:riser>"
                                              RISER_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets"
                                              RISER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")

@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/run_recorder.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -378,6 +380,30 @@ TEST(CliRender, PlotsOfRunOutputs) {
   const auto bad = riser("plot timeseries " + run.string() + " --left no_such_column -o " + (run / "x.png").string());
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.output.find("no_such_column"), std::string::npos) << bad.output;
+}
+
+TEST(Cli, EveryTimeseriesColumnHasALabelForThePlots) {
+  // riser plot labels its axes in words and units (timeseries_column_label): a column
+  // added to timeseries.csv without a label would show up here, under its bare name.
+  const auto riser_run = temp_dir("labels_riser"), ball_run = temp_dir("labels_ball");
+  ASSERT_EQ(riser("run " + std::string(RISER_TEST_DATA_DIR) + "/mini-riser.toml --until 0.002 -q --out " +
+                  riser_run.string() + " --set statistics.profile_heights=[0.02]").status, 0);
+  ASSERT_EQ(riser("run " + std::string(RISER_PRESETS_DIR) + "/bouncing-ball.toml --until 0.01 -q --out " +
+                  ball_run.string()).status, 0);
+  std::size_t columns = 0;
+  for (const fs::path& run : {riser_run, ball_run}) {
+    std::ifstream ts(run / "timeseries.csv");
+    std::string header;
+    std::getline(ts, header);
+    std::stringstream names(header);
+    for (std::string name; std::getline(names, name, ',');) {
+      ++columns;
+      EXPECT_NE(riser::timeseries_column_label(name), name) << run << ": " << name;
+    }
+  }
+  EXPECT_GT(columns, 40u);  // with gas and statistics, and without gas under gravity
+  EXPECT_EQ(riser::timeseries_column_label("solids_holdup_kg_m"), "solids hold-up (kg/m)");
+  EXPECT_EQ(riser::timeseries_column_label("no_such_column"), "no_such_column");
 }
 
 TEST(CliRender, ABouncingBallRecordsAndPlotsTheEnergyItKeepsAtEachBounce) {
