@@ -85,7 +85,11 @@ if(RISER_BUILD_GUI)
   vtk_module_autoinit(TARGETS gui_tests MODULES ${RISER_VTK_LIBRARIES})
   add_test(NAME gui_tests COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:gui_tests>)
   # Two xvfb-run -a started at once can pick the same display and one fails to start.
-  set_tests_properties(gui_tests PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK xvfb)
+  # Alone, too: Gui.TheEventLoopKeepsUpWhileTheEngineRunsFlatOut measures the window's
+  # refresh gaps (6-17 ms beyond the period on this machine), and a second test process
+  # on the two cores stretched one to 54 ms, past the 50 ms the app promises, while the
+  # GUI waited for nothing of the engine's.
+  set_tests_properties(gui_tests PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK xvfb RUN_SERIAL TRUE)
   # The automation flags, as docs/user-guide.md uses them.
   add_test(NAME riserlab_automation
            COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:riserlab> --preset riser-section
