@@ -351,11 +351,21 @@ void EventDriver::link_cells(bool prune) {
     largest_radius_ = *std::max_element(part_radius_.begin(), part_radius_.end());
     fastest_ = *std::max_element(part_speed_.begin(), part_speed_.end());
   }
-  // The searches of a pruned step (for_each_cell_within) may reach across the whole grid.
+  // The searches of a pruned step (for_each_cell_within) reach as far as anyone can fly
+  // before it ends. Only when that can span more than kNarrowSearchCells cells are the
+  // occupied ones listed for it (a pass over the grid that the riser's steps need not make;
+  // a collision that speeds one up later leaves the search on its plain path).
   occupied_.clear();
-  if (prune)
-    for (int c = 0; c < cells; ++c)
-      if (head_[c] >= 0) occupied_.push_back(c);
+  occupied_listed_ = false;
+  if (prune) {
+    const double reach = 2.0 * largest_radius_ + cell_slack() + 2.0 * fastest_ * std::max(horizon_ - rebuilt_at_, 0.0);
+    const double span = (2.0 * reach / grid_.cell_width() + 2.0) * (2.0 * reach / grid_.cell_height() + 2.0);
+    if (span > kNarrowSearchCells) {
+      occupied_listed_ = true;
+      for (int c = 0; c < cells; ++c)
+        if (head_[c] >= 0) occupied_.push_back(c);
+    }
+  }
 }
 
 void EventDriver::consider(int i, int partner, double time) {
@@ -495,7 +505,7 @@ void EventDriver::for_each_cell_within(double x, double y, double reach, Visit&&
   };
   const Span cols = span(x, w, nx, periodic_x_), rows = span(y, h, ny, periodic_y_);
   const double span_cells = (rows.last - rows.first + 1.0) * (cols.last - cols.first + 1.0);
-  if (span_cells > 2.0 * static_cast<double>(occupied_.size()) + 64.0 && fixed_cells_) {
+  if (occupied_listed_ && fixed_cells_ && span_cells > 2.0 * static_cast<double>(occupied_.size()) + kNarrowSearchCells) {
     // A reach of many cells (a particle far faster than the rest, or a broken state's
     // speeds): walking every cell of the span would cost more than the particles
     // themselves, and an event cap of a million such searches would be a hang. The
@@ -1026,6 +1036,7 @@ void EventDriver::restore(ByteReader& r) {
   velocities_changed_ = rebuild_flag == 2;
   pruned_ = false;
   fixed_cells_ = false;
+  occupied_listed_ = false;
   if (needs_rebuild_) return;
   f_ = r.get_vector<Flight, HugePageAllocator<Flight>>("the flight records");
   head_ = r.get_vector<int, HugePageAllocator<int>>("the neighbour-cell lists");

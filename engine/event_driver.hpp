@@ -294,7 +294,9 @@ class EventDriver {
   // radius) from cell_of_.
   void link_cells(bool prune);
   std::vector<int> cell_of_;          // each slot's cell at the rebuild
-  std::vector<int> occupied_;         // a pruned rebuild's occupied cells, in order
+  std::vector<int> occupied_;         // a pruned rebuild's occupied cells, in order, when
+  bool occupied_listed_ = false;      // its searches can span more than:
+  static constexpr double kNarrowSearchCells = 64.0;
   std::vector<int> cell_split_;       // the cell ranges of the threads' links
   std::vector<double> part_radius_;   // the largest radius of each range
   std::vector<double> part_speed_;    // and the largest speed, when pruning

@@ -148,9 +148,11 @@ void LiveRunner::sample_trace() {
   } else {
     const Scene& scene = sim_->scene();
     p.dispersion = count_dispersion(sim_->particles(), scene).index;
-    const FallReading fall = read_fall(sim_->particles(), scene.gravity_m_s2, scene.domain);
-    p.height_m = fall.height_m;
-    p.energy_above_floor_j = fall.energy_above_floor_j;
+    if (scene.has_gravity()) {
+      const FallReading fall = read_fall(sim_->particles(), scene.gravity_m_s2, scene.domain);
+      p.height_m = fall.height_m;
+      p.energy_above_floor_j = fall.energy_above_floor_j;
+    }
   }
   p.particle = sim_->live_parameters().particle;
   next_trace_s_ = (std::floor(p.time_s / kTraceEvery + 1e-6) + 1.0) * kTraceEvery;

@@ -49,10 +49,7 @@ std::string gas_fields_csv(const GasSolver& gas) {
 namespace {
 
 // Whether a run gets the fall's columns: no gas, and gravity.
-bool falls(const Simulation& sim) {
-  const Vec2 g = sim.scene().gravity_m_s2;
-  return !sim.gas() && (g.x != 0.0 || g.y != 0.0);
-}
+bool falls(const Simulation& sim) { return !sim.gas() && sim.scene().has_gravity(); }
 
 // The two rows of cell centres around height y and the weight of the upper one.
 struct RowBlend {

@@ -116,6 +116,7 @@ struct Scene {
   CollisionParams wall_collision{1.0, 0.0, 0.0};
   CollapseRemedy remedy;
   Vec2 gravity_m_s2{0.0, 0.0};
+  bool has_gravity() const { return gravity_m_s2.x != 0.0 || gravity_m_s2.y != 0.0; }
   double dt_s = 1.0e-4;
   double end_time_s = 1.0;
   OutputSpec output;

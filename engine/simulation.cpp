@@ -118,7 +118,7 @@ Simulation::Simulation(const Scene& scene, ParticleArrays initial)
   // their loops among threads; the events themselves run on one. Without gas or gravity
   // nothing changes every velocity, the driver rarely rebuilds and one thread is enough.
   const int threads = scene_.engine.threads > 0 ? scene_.engine.threads : WorkerPool::automatic_threads();
-  const bool rebuilds_every_step = scene_.gas.enabled || scene_.gravity_m_s2.x != 0.0 || scene_.gravity_m_s2.y != 0.0;
+  const bool rebuilds_every_step = scene_.gas.enabled || scene_.has_gravity();
   pool_ = std::make_unique<WorkerPool>(rebuilds_every_step ? threads : 1);
   if (gas_) gas_->set_worker_pool(pool_.get());
   driver_.set_worker_pool(pool_.get());
@@ -228,7 +228,7 @@ void Simulation::build_stages() {
   // Interpolation, the forces of the gas and their reaction: MODEL.md 3 step 2 with step 1's gas.
   const bool sources = gas_ && (scene_.forces.drag || scene_.forces.needs_gradients()) && scene_.forces.two_way;
   if (gas_ && (scene_.forces.drag || scene_.forces.needs_gradients())) add(StageKind::gas_forces, "gas_forces");
-  if (scene_.gravity_m_s2.x != 0.0 || scene_.gravity_m_s2.y != 0.0)
+  if (scene_.has_gravity())
     add(StageKind::external_forces, "external_forces");
   if (sources) {
     // The reaction on the gas needs only what gas_forces kept, and the free flight's

@@ -316,8 +316,8 @@ bool MainWindow::open_scene(const std::filesystem::path& file, const std::vector
   plots_->set_profile_height(scene_.statistics.profile_heights_m.empty() ? 0.1 * scene_.domain.height
                                                                          : scene_.statistics.profile_heights_m.front());
   using PlotKind = LivePlots::PlotKind;
-  const bool gravity = scene_.gravity_m_s2.x != 0.0 || scene_.gravity_m_s2.y != 0.0;
-  const PlotKind kind = scene_.gas.enabled ? PlotKind::riser : gravity ? PlotKind::falling : PlotKind::granular_gas;
+  const PlotKind kind =
+      scene_.gas.enabled ? PlotKind::riser : scene_.has_gravity() ? PlotKind::falling : PlotKind::granular_gas;
   // Haff's law (MODEL.md 9) where it applies: a free gas in a periodic box.
   const bool periodic_box =
       kind == PlotKind::granular_gas && scene_.domain.periodic_x() && scene_.domain.periodic_y();
