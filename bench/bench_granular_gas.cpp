@@ -9,7 +9,8 @@
 
 namespace {
 
-riser::Scene gas_scene(double area_fraction, int n, double cell_factor) {
+// look_ahead: -1 the engine's threshold, 0 never, 1 always (EngineSpec::look_ahead_particles).
+riser::Scene gas_scene(double area_fraction, int n, double cell_factor, int look_ahead) {
   riser::Scene s;
   s.title = "bench";
   const double d = 5e-4;
@@ -32,14 +33,16 @@ riser::Scene gas_scene(double area_fraction, int n, double cell_factor) {
   s.dt_s = 1.0 / omega;
   s.end_time_s = 1e9;
   s.engine.cell_size_m = cell_factor * d;  // 0: the engine's automatic choice
+  if (look_ahead == 0) s.engine.look_ahead_particles = static_cast<std::size_t>(n) + 1;
+  if (look_ahead == 1) s.engine.look_ahead_particles = 1;
   return s;
 }
 
-void BM_GranularGas(benchmark::State& state) {
+void run_gas(benchmark::State& state, int look_ahead) {
   const double nu = static_cast<double>(state.range(0)) / 100.0;
   const int n = static_cast<int>(state.range(1));
   const double cell_factor = static_cast<double>(state.range(2)) / 100.0;
-  riser::Simulation sim(gas_scene(nu, n, cell_factor));
+  riser::Simulation sim(gas_scene(nu, n, cell_factor, look_ahead));
   for (int k = 0; k < 3; ++k) sim.step();  // builds the event list, relaxes the start
   const auto c0 = sim.event_counters().collisions_pp;
   const auto x0 = sim.event_counters().cell_crossings;
@@ -59,11 +62,22 @@ void BM_GranularGas(benchmark::State& state) {
       static_cast<double>(sim.event_counters().stale_events - s0) / std::max(collisions, 1.0);
 }
 
+void BM_GranularGas(benchmark::State& state) { run_gas(state, -1); }
+
+// The same with the event queue's look-ahead forced off (fourth argument 0) or on (1),
+// wherever its threshold (EngineSpec::look_ahead_particles) would put it: whether it pays
+// depends on the machine's caches.
+void BM_GranularGasLookAhead(benchmark::State& state) { run_gas(state, static_cast<int>(state.range(3))); }
+
 // Args: area fraction in percent, particle count, neighbour-cell side in percent of the
 // diameter (0: automatic). The first family is the table; the second sweeps the
 // cell size that the automatic choice is tuned on.
 BENCHMARK(BM_GranularGas)
     ->ArgsProduct({{5, 30}, {1000, 10000, 100000}, {0}})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+BENCHMARK(BM_GranularGasLookAhead)
+    ->ArgsProduct({{5, 30}, {1000, 10000, 30000, 50000, 70000, 100000, 400000}, {0}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 BENCHMARK(BM_GranularGas)
