@@ -16,7 +16,7 @@ build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
 # The main job on the default preset: the paper's non-ideal riser, its first 3 s filmed
-# headless (about 4 minutes on 2 cores).
+# headless (40 s on 2 cores once built).
 demo: build
 	@env -u DISPLAY $(BUILD_DIR)/bin/riser render presets/riser-non-ideal.toml --until 3 --every 0.02 \
 	  --frames $(BUILD_DIR)/demo/riser-non-ideal/frames --movie $(BUILD_DIR)/demo/riser-non-ideal/clusters.mp4
