@@ -312,7 +312,7 @@ void write_accuracy(const fs::path& dir, const std::vector<Point>& pts) {
   spec.x_label = "log10 wall time (s)";
   spec.y_label = "log10 relative error";
   spec.y_from_zero = false;
-  spec.legend_bottom_left = true;
+  spec.legend = render::ChartSpec::Corner::bottom_left;
   for (const Point& p : pts) {
     const std::string label = p.case_name + ": " + p.knob;
     auto it = std::find_if(spec.curves.begin(), spec.curves.end(), [&](const auto& c) { return c.label == label; });

@@ -114,6 +114,29 @@ render::ChartSpec timeseries_chart(PlotOptions o) {
   return spec;
 }
 
+// Any numeric CSV (RiserLab's own outputs, a benchmark's table): the --y columns against
+// the --x column, one curve per column and file.
+render::ChartSpec table_chart(const PlotOptions& o) {
+  if (o.x.empty() || o.y.empty()) throw std::runtime_error("plot table: give the columns with --x COL and --y COL...");
+  render::ChartSpec spec;
+  spec.x_label = o.x_label.empty() ? o.x : o.x_label;
+  std::string names;
+  for (const std::string& c : o.y) names += (names.empty() ? "" : ", ") + c;
+  spec.y_label = o.y_label.empty() ? names : o.y_label;
+  spec.title = o.title.empty() ? fmt::format("{} against {}", spec.y_label, spec.x_label) : o.title;
+  spec.y_from_zero = false;
+  spec.log_y = o.log_left;
+  for (std::size_t k = 0; k < o.runs.size(); ++k) {
+    const render::CsvTable t = render::read_csv(o.runs[k]);
+    const std::string file = k < o.labels.size() ? o.labels[k] : fs::path(o.runs[k]).stem().string();
+    for (const std::string& c : o.y) {
+      const std::string label = o.runs.size() > 1 ? file + ": " + c : c;
+      spec.curves.push_back({label, t.column(o.x), t.column(c), {}});
+    }
+  }
+  return spec;
+}
+
 // A Snapshot rebuilt from a run's files: particles_NNNNN.csv, gas_NNNNN.csv (if written
 // with it) and the scene named in summary.json for sizes and parameters.
 Snapshot snapshot_from_files(const PlotOptions& o) {
@@ -197,14 +220,16 @@ int draw_snapshot(const PlotOptions& o, int w, int h) {
 }  // namespace
 
 CLI::App* add_plot_command(CLI::App& app, PlotOptions& o) {
-  CLI::App* cmd = app.add_subcommand("plot", "Plot run outputs to PNG headless (lateral profile, time series, axial)");
-  cmd->add_option("kind", o.kind, "profile | timeseries | axial | snapshot")
+  CLI::App* cmd = app.add_subcommand(
+      "plot", "Plot run outputs to PNG headless (lateral profile, time series, axial, snapshot, any CSV's columns)");
+  cmd->add_option("kind", o.kind, "profile | timeseries | axial | snapshot | table")
       ->required()
-      ->check(CLI::IsMember({"profile", "timeseries", "axial", "snapshot"}));
-  cmd->add_option("runs", o.runs, "Output directories of runs (several go on one chart)")
+      ->check(CLI::IsMember({"profile", "timeseries", "axial", "snapshot", "table"}));
+  cmd->add_option("runs", o.runs, "Output directories of runs (several go on one chart); for table, CSV files")
       ->required()
-      ->check(CLI::ExistingDirectory);
-  cmd->add_option("--label", o.labels, "Legend label of each run, in order (default: the run's title)");
+      ->check(CLI::ExistingPath);
+  cmd->add_option("--label", o.labels,
+                  "Legend label of each run or file, in order (default: the run's title, the file's name)");
   cmd->add_option("--out,-o", o.out, "PNG file to write")->required();
   cmd->add_option("--title", o.title, "Chart title");
   cmd->add_option("--size", o.size, "Image size WIDTHxHEIGHT (default 1000x650)");
@@ -221,6 +246,12 @@ CLI::App* add_plot_command(CLI::App& app, PlotOptions& o) {
   cmd->add_option("--right", o.right,
                   "timeseries: column on the right axis, or none (default pressure_drop_pa with a gas, "
                   "height_m without one under gravity, count_dispersion otherwise)");
+  cmd->add_option("--legend", o.legend, "The legend's corner, where the curves leave room (default top-right)")
+      ->check(CLI::IsMember({"top-right", "top-left", "bottom-left", "bottom-right"}));
+  cmd->add_option("--x", o.x, "table: the column along x");
+  cmd->add_option("--y", o.y, "table: the columns drawn against it (--log-left: on a log axis)");
+  cmd->add_option("--x-label", o.x_label, "table: the x axis's title (default: the column's name)");
+  cmd->add_option("--y-label", o.y_label, "table: the y axis's title (default: the columns' names)");
   return cmd;
 }
 
@@ -231,10 +262,20 @@ int run_plot(const PlotOptions& o) {
     return 2;
   }
   const auto [w, h] = *size;
+  const bool table = o.kind == "table";
+  for (const std::string& path : o.runs)
+    if (table ? !fs::is_regular_file(path) : !fs::is_directory(path)) {
+      fmt::print(stderr, "riser: error: plot {}: '{}' is not {}\n", o.kind, path,
+                 table ? "a CSV file" : "a run's output directory");
+      return 2;
+    }
   render::ChartSpec spec;
   try {
     if (o.kind == "snapshot") return draw_snapshot(o, w, h);
-    spec = o.kind == "profile" ? profile_chart(o) : o.kind == "axial" ? axial_chart(o) : timeseries_chart(o);
+    spec = o.kind == "profile" ? profile_chart(o)
+           : o.kind == "axial" ? axial_chart(o)
+           : table             ? table_chart(o)
+                               : timeseries_chart(o);
   } catch (const SceneError& e) {
     for (const auto& p : e.problems()) fmt::print(stderr, "riser: error: {}\n", p);
     return 2;
@@ -242,6 +283,11 @@ int run_plot(const PlotOptions& o) {
     fmt::print(stderr, "riser: error: {}\n", e.what());
     return 2;
   }
+  using Corner = render::ChartSpec::Corner;
+  spec.legend = o.legend == "top-left"      ? Corner::top_left
+                : o.legend == "bottom-left"  ? Corner::bottom_left
+                : o.legend == "bottom-right" ? Corner::bottom_right
+                                             : Corner::top_right;
   render::OsmesaWindow window(w, h);
   render::write_png(o.out, render::chart_image(window.window(), spec));
   fmt::print(stderr, "riser: wrote {}\n", o.out);

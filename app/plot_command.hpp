@@ -4,6 +4,7 @@
 //   riser plot timeseries RUN... [--left COL] [--right COL] --out FILE.png
 //   riser plot axial RUN... --out FILE.png                        axial solids profiles
 //   riser plot snapshot RUN [--index N] --out FILE.png           a particle snapshot (Fig. 1)
+//   riser plot table FILE.csv... --x COL --y COL... --out FILE.png  columns of any numeric CSV
 #include <string>
 #include <vector>
 
@@ -14,9 +15,9 @@ class App;
 namespace riser::app {
 
 struct PlotOptions {
-  std::string kind;  // profile, timeseries, axial, snapshot
+  std::string kind;  // profile, timeseries, axial, snapshot, table
   int index = -1;     // snapshot: particles_NNNNN.csv to draw; -1: the last
-  std::vector<std::string> runs;
+  std::vector<std::string> runs;  // run directories; for a table, CSV files
   std::vector<std::string> labels;
   std::string out;
   std::string title;
@@ -28,6 +29,12 @@ struct PlotOptions {
   bool log_left = false;  // timeseries: the left axis on a log scale (set with the gas's defaults)
   std::string field = "solids_fraction", color = "vertical_velocity";
   double zoom_at = -1.0;  // snapshot: height of the magnified window; < 0: the densest region
+  // table: the column along x, the columns drawn against it (one curve each per file), and
+  // the axis titles (default: the column names).
+  std::string x;
+  std::vector<std::string> y;
+  std::string x_label, y_label;
+  std::string legend = "top-right";  // the legend's corner: top-right, top-left, bottom-left, bottom-right
 };
 
 CLI::App* add_plot_command(CLI::App& app, PlotOptions& o);

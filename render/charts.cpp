@@ -95,8 +95,11 @@ vtkSmartPointer<vtkImageData> chart_image(vtkRenderWindow* window, const ChartSp
   chart->SetTitle(spec.title);
   chart->GetTitleProperties()->SetFontSize(18);
   chart->SetShowLegend(true);
-  chart->GetLegend()->SetHorizontalAlignment(spec.legend_bottom_left ? vtkChartLegend::LEFT : vtkChartLegend::RIGHT);
-  chart->GetLegend()->SetVerticalAlignment(spec.legend_bottom_left ? vtkChartLegend::BOTTOM : vtkChartLegend::TOP);
+  using Corner = ChartSpec::Corner;
+  const bool left = spec.legend == Corner::top_left || spec.legend == Corner::bottom_left;
+  const bool bottom = spec.legend == Corner::bottom_left || spec.legend == Corner::bottom_right;
+  chart->GetLegend()->SetHorizontalAlignment(left ? vtkChartLegend::LEFT : vtkChartLegend::RIGHT);
+  chart->GetLegend()->SetVerticalAlignment(bottom ? vtkChartLegend::BOTTOM : vtkChartLegend::TOP);
   chart->GetLegend()->GetLabelProperties()->SetFontSize(14);
   if (spec.log_y) chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
   int colour = 0;

@@ -26,7 +26,9 @@ struct ChartSpec {
   std::vector<Curve> right_curves;
   bool y_from_zero = true;  // the left axis starts at 0 (fractions, masses)
   bool log_y = false;       // the left axis on a log scale instead (a cooling temperature)
-  bool legend_bottom_left = false;  // where the data leave room (the default: top right)
+  // The legend's corner: where the data leave room.
+  enum class Corner { top_right, top_left, bottom_left, bottom_right };
+  Corner legend = Corner::top_right;
 };
 
 // Draws the chart in `window` and returns its picture; the window is left as it was.

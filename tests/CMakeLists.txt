@@ -109,3 +109,5 @@ add_test(NAME scaling_ratio_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scri
 set_tests_properties(scaling_ratio_script PROPERTIES LABELS scripts TIMEOUT 60)
 add_test(NAME compare_interleaved_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_compare_interleaved.sh)
 set_tests_properties(compare_interleaved_script PROPERTIES LABELS scripts TIMEOUT 120)
+add_test(NAME cost_by_size_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_cost_by_size.sh)
+set_tests_properties(cost_by_size_script PROPERTIES LABELS scripts TIMEOUT 60)

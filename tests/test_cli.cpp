@@ -382,6 +382,38 @@ TEST(CliRender, PlotsOfRunOutputs) {
   EXPECT_NE(bad.output.find("no_such_column"), std::string::npos) << bad.output;
 }
 
+TEST(CliRender, PlotsTheColumnsOfAnyCsvTable) {
+  // `riser plot table`: columns of a numeric CSV (a benchmark's table, accuracy.csv)
+  // against one of them; one curve per column and file.
+  const auto dir = temp_dir("plot_table");
+  {
+    std::ofstream csv(dir / "cost.csv");
+    csv << "# a comment line\nlog10 N,0.05 on,0.3 on\n3,1.0,1.0\n4,1.1,1.05\n5,1.4,1.3\n";
+  }
+  const std::string file = (dir / "cost.csv").string(), png = (dir / "cost.png").string();
+  auto r = riser("plot table " + file + " " + file +
+                 " --x 'log10 N' --y '0.05 on' '0.3 on' --y-label cost --legend top-left -o " + png);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_GT(fs::file_size(png), 2000u);
+  r = riser("plot table " + file + " --x 'log10 N' --y '0.05 on' --legend middle -o " + png);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--legend"), std::string::npos) << r.output;
+  // A missing column is named with the ones there are; a table needs its columns, and a
+  // file (a run kind a directory).
+  r = riser("plot table " + file + " --x 'log10 N' --y 0.1 -o " + png);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("no column '0.1'; it has log10 N, 0.05 on, 0.3 on"), std::string::npos) << r.output;
+  r = riser("plot table " + file + " -o " + png);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--x COL and --y COL"), std::string::npos) << r.output;
+  r = riser("plot table " + dir.string() + " --x a --y b -o " + png);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("is not a CSV file"), std::string::npos) << r.output;
+  r = riser("plot timeseries " + file + " -o " + png);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("is not a run's output directory"), std::string::npos) << r.output;
+}
+
 TEST(Cli, EveryTimeseriesColumnHasALabelForThePlots) {
   // riser plot labels its axes in words and units (timeseries_column_label): a column
   // added to timeseries.csv without a label would show up here, under its bare name.

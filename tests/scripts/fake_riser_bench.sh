@@ -1,12 +1,25 @@
 #!/bin/bash
 # Stands in for riser_bench in test_scaling_ratio.sh: prints Google Benchmark console lines
 # with known counters, a different set each round (the round is counted in the file
-# $FAKE_BENCH_STATE, advanced by each pointer chase, which starts a round).
+# $FAKE_BENCH_STATE, advanced by each pointer chase, which starts a round). For
+# test_cost_by_size.sh, the look-ahead family at two sizes.
 set -euo pipefail
 filter=
 for arg in "$@"; do
   case $arg in --benchmark_filter=*) filter=${arg#--benchmark_filter=} ;; esac
 done
+if [[ $filter == BM_GranularGasLookAhead* ]]; then
+  # In the benchmark's order: the fraction varies fastest, then N, then the look-ahead.
+  echo "BM_GranularGasLookAhead/5/1000/0/0/min_time:2.000      0.33 ms      0.33 ms    6000 collisions_per_s=1.25M/s"
+  echo "BM_GranularGasLookAhead/30/1000/0/0/min_time:2.000     0.19 ms      0.19 ms   10000 collisions_per_s=2.5M/s"
+  echo "BM_GranularGasLookAhead/5/100000/0/0/min_time:2.000    47.2 ms      47.2 ms      40 collisions_per_s=500k/s"
+  echo "BM_GranularGasLookAhead/30/100000/0/0/min_time:2.000   25.2 ms      25.2 ms      80 collisions_per_s=1M/s"
+  echo "BM_GranularGasLookAhead/5/1000/0/1/min_time:2.000      0.33 ms      0.33 ms    6000 collisions_per_s=1M/s"
+  echo "BM_GranularGasLookAhead/30/1000/0/1/min_time:2.000     0.19 ms      0.19 ms   10000 collisions_per_s=2M/s"
+  echo "BM_GranularGasLookAhead/5/100000/0/1/min_time:2.000    47.2 ms      47.2 ms      40 collisions_per_s=1M/s"
+  echo "BM_GranularGasLookAhead/30/100000/0/1/min_time:2.000   25.2 ms      25.2 ms      80 collisions_per_s=2M/s"
+  exit 0
+fi
 state=${FAKE_BENCH_STATE:?}
 round=$(cat "$state" 2>/dev/null || echo 0)
 if [[ $filter == BM_RandomLineFetch* ]]; then
