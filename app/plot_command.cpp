@@ -238,7 +238,8 @@ CLI::App* add_plot_command(CLI::App& app, PlotOptions& o) {
                   "timeseries: column on the left axis (default solids_holdup_kg_m with a gas, "
                   "energy_above_floor_j without one under gravity, granular_temperature_m2_s2 otherwise)");
   cmd->add_flag("--log-left", o.log_left,
-               "timeseries: the left axis on a log scale (the default for a run without gas)");
+               "timeseries and table: the left axis on a log scale (a timeseries's default for a run "
+               "without gas)");
   cmd->add_option("--index", o.index, "snapshot: which particles_NNNNN.csv (default: the last)");
   cmd->add_option("--field", o.field, "snapshot: the gas field under the particles");
   cmd->add_option("--color", o.color, "snapshot: what colours the particles");

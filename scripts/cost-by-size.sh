@@ -17,6 +17,7 @@ bench=${1:-build/bin/riser_bench} out=${2:-cost-by-size.csv}
 [[ -x $bench ]] || { echo "cost-by-size: $bench is not an executable (run make build)" >&2; exit 2; }
 tmp=$(mktemp "$out.XXXXXX")
 trap 'rm -f "$tmp"' EXIT
+echo "# $bench --benchmark_filter=BM_GranularGasLookAhead/, $(date -u '+%Y-%m-%d %H:%M UTC')" > "$tmp"
 "$bench" --benchmark_filter='BM_GranularGasLookAhead/' 2>/dev/null | awk "$bench_awk_functions"'
   /^BM_GranularGasLookAhead\// {
     v = collisions_rate()
@@ -40,7 +41,7 @@ trap 'rm -f "$tmp"' EXIT
         line = line "," sprintf("%.3f", ns[f, n, la] / ns[f, 1000, 0])
       print line ",1.5"
     }
-  }' > "$tmp"
+  }' >> "$tmp"
 mv "$tmp" "$out"
 trap - EXIT
 echo "cost-by-size: wrote $out" >&2
