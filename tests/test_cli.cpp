@@ -383,7 +383,7 @@ TEST(CliRender, PlotsOfRunOutputs) {
 }
 
 TEST(CliRender, PlotsTheColumnsOfAnyCsvTable) {
-  // `riser plot table`: columns of a numeric CSV (a benchmark's table, accuracy.csv)
+  // `riser plot table`: columns of a numeric CSV (a benchmark's table, timeseries.csv)
   // against one of them; one curve per column and file.
   const auto dir = temp_dir("plot_table");
   {
@@ -412,6 +412,13 @@ TEST(CliRender, PlotsTheColumnsOfAnyCsvTable) {
   r = riser("plot timeseries " + file + " -o " + png);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("is not a run's output directory"), std::string::npos) << r.output;
+  {
+    std::ofstream csv(dir / "words.csv");
+    csv << "case,error\nHaff,0.02\n";
+  }
+  r = riser("plot table " + (dir / "words.csv").string() + " --x case --y error -o " + png);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("words.csv:2: 'Haff' is not a number"), std::string::npos) << r.output;
 }
 
 TEST(Cli, EveryTimeseriesColumnHasALabelForThePlots) {
