@@ -120,9 +120,7 @@ render::ChartSpec table_chart(const PlotOptions& o) {
   if (o.x.empty() || o.y.empty()) throw std::runtime_error("plot table: give the columns with --x COL and --y COL...");
   render::ChartSpec spec;
   spec.x_label = o.x_label.empty() ? o.x : o.x_label;
-  std::string names;
-  for (const std::string& c : o.y) names += (names.empty() ? "" : ", ") + c;
-  spec.y_label = o.y_label.empty() ? names : o.y_label;
+  spec.y_label = o.y_label.empty() ? fmt::format("{}", fmt::join(o.y, ", ")) : o.y_label;
   spec.title = o.title.empty() ? fmt::format("{} against {}", spec.y_label, spec.x_label) : o.title;
   spec.y_from_zero = false;
   spec.log_y = o.log_left;
