@@ -15,8 +15,9 @@
 
 namespace riser {
 
-// 2: the pressure-correction factor; 3: count_dispersion; 4: height_m, energy_above_floor_j.
-inline constexpr std::uint32_t kCheckpointVersion = 4;
+// 2: the pressure-correction factor; 3: count_dispersion; 4: height_m, energy_above_floor_j;
+// 5: the implicit drag (no gas sources pending between steps).
+inline constexpr std::uint32_t kCheckpointVersion = 5;
 
 // What a resumed run needs to rebuild its scene: the scene file's text, where it was (for
 // messages and relative paths) and the overrides it was run with.

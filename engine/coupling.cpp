@@ -11,28 +11,68 @@ namespace {
 
 bool periodic_x(const GasGridSpec& g) { return g.sides[0].kind == GasBoundaryKind::periodic; }
 
-// Faces normal to a side whose velocity the solver prescribes (walls, inflow) never
-// receive a momentum source; a node there is replaced by its interior neighbour, so that
-// the whole reaction reaches the gas.
-bool prescribed(const GasGridSpec& g, int side) {
-  const GasBoundaryKind k = g.sides[side].kind;
-  return k != GasBoundaryKind::periodic && k != GasBoundaryKind::outflow;
+// What a side's boundary condition makes of a tangential ghost node (apply_velocity_boundaries):
+// mirrored about the wall speed at a no-slip wall and at an inflow, copied at a free-slip
+// wall and an outflow.
+double tangential_ghost_alpha(GasBoundaryKind k) {
+  return k == GasBoundaryKind::no_slip || k == GasBoundaryKind::inflow ? -1.0 : 1.0;
+}
+
+// An axis along which the side's tangential velocity lives on nodes offset half a cell from
+// the sides: every node 0..n-1 is solved; one ghost beyond each end.
+LatticeAxis tangential_axis(double origin, double h, int n, const GasSide& lo, const GasSide& hi) {
+  LatticeAxis ax;
+  ax.origin = origin;
+  ax.inv_h = 1.0 / h;
+  ax.stored_lo = -1;
+  ax.stored_hi = n;
+  ax.solved_lo = 0;
+  ax.solved_hi = n - 1;
+  if (lo.kind == GasBoundaryKind::periodic) {
+    ax.wrap = n;
+    return ax;
+  }
+  ax.alpha_lo = tangential_ghost_alpha(lo.kind);
+  ax.alpha_hi = tangential_ghost_alpha(hi.kind);
+  return ax;
+}
+
+// An axis along which the velocity normal to the sides lives on nodes 0..n at the faces: a
+// face on a side is prescribed (a wall, an inflow) or solved (an outflow); one ghost beyond,
+// which the solver copies from the face.
+LatticeAxis normal_axis(double h, int n, const GasSide& lo, const GasSide& hi) {
+  LatticeAxis ax;
+  ax.origin = 0.0;
+  ax.inv_h = 1.0 / h;
+  ax.stored_lo = -1;
+  ax.stored_hi = n + 1;
+  if (lo.kind == GasBoundaryKind::periodic) {
+    ax.wrap = n;
+    ax.solved_lo = 0;
+    ax.solved_hi = n - 1;
+    return ax;
+  }
+  const bool out_lo = lo.kind == GasBoundaryKind::outflow, out_hi = hi.kind == GasBoundaryKind::outflow;
+  ax.solved_lo = out_lo ? 0 : 1;
+  ax.solved_hi = out_hi ? n : n - 1;
+  ax.alpha_lo = out_lo ? 1.0 : 0.0;
+  ax.alpha_hi = out_hi ? 1.0 : 0.0;
+  return ax;
 }
 
 }  // namespace
 
-GasNodeLattices::GasNodeLattices(const GasGridSpec& g) {
+GasNodeLattices::GasNodeLattices(const GasGridSpec& g, WallInterpolation wall) {
   const double dx = g.width_m / g.nx, dy = g.height_m / g.ny;
-  const bool periodic_y = g.sides[2].kind == GasBoundaryKind::periodic;
-  const int wrap_x = periodic_x(g) ? g.nx : 0, wrap_y = periodic_y ? g.ny : 0;
+  const GasSide &left = g.sides[0], &right = g.sides[1], &bottom = g.sides[2], &top = g.sides[3];
   // The u field is (nx + 1) x ny, the v field nx x (ny + 1), each with a ghost on every side.
-  u = {0.0, 0.5 * dy, 1.0 / dx, 1.0 / dy,
-       prescribed(g, 0) && g.nx > 1 ? 1 : 0, prescribed(g, 1) && g.nx > 1 ? g.nx - 1 : g.nx,
-       0, g.ny - 1, wrap_x, wrap_y, g.nx + 3};
-  v = {0.5 * dx, 0.0, 1.0 / dx, 1.0 / dy,
-       0, g.nx - 1,
-       prescribed(g, 2) && g.ny > 1 ? 1 : 0, prescribed(g, 3) && g.ny > 1 ? g.ny - 1 : g.ny,
-       wrap_x, wrap_y, g.nx + 2};
+  u.x = normal_axis(dx, g.nx, left, right);
+  u.y = tangential_axis(0.5 * dy, dy, g.ny, bottom, top);
+  u.stride = g.nx + 3;
+  v.x = tangential_axis(0.5 * dx, dx, g.nx, left, right);
+  v.y = normal_axis(dy, g.ny, bottom, top);
+  v.stride = g.nx + 2;
+  u.ghosts = v.ghosts = wall == WallInterpolation::ghost_nodes;
 }
 
 NodeWeights u_node_weights(const GasGridSpec& g, double x, double y) { return GasNodeLattices(g).u.weights(x, y); }
@@ -68,49 +108,57 @@ GasGradients gas_gradients(const GasSolver& gas, double x, double y) {
   return gas_gradients(gas, gas_node_weights(gas.grid(), x, y));
 }
 
-void add_reaction(GasSolver& gas, const GasNodeWeights& w, Vec2 f, double depth) {
+void add_reaction(GasSolver& gas, double x, double y, Vec2 f, double depth) {
   // Force per unit volume once, not once per node: a division each costs more than the rest.
   const double volume = gas.dx() * gas.dy() * depth;
-  const double sx = f.x / volume, sy = f.y / volume;
-  Field2D& source_x = gas.source_x();
-  Field2D& source_y = gas.source_y();
-  for (int k = 0; k < 4; ++k) {
-    source_x(w.u.i[k], w.u.j[k]) -= w.u.w[k] * sx;
-    source_y(w.v.i[k], w.v.j[k]) -= w.v.w[k] * sy;
-  }
+  const GasNodeLattices lattices(gas.grid());
+  const NodeLattice::Cell cu = lattices.u.cell(x, y), cv = lattices.v.cell(x, y);
+  subtract_folded(gas.source_x().values().data(), lattices.u.stencil(cu), lattices.u.deposit(cu), f.x / volume);
+  subtract_folded(gas.source_y().values().data(), lattices.v.stencil(cv), lattices.v.deposit(cv), f.y / volume);
 }
 
-void add_reaction(GasSolver& gas, double x, double y, Vec2 f, double depth) {
-  add_reaction(gas, gas_node_weights(gas.grid(), x, y), f, depth);
+void add_implicit_drag(GasSolver& gas, double x, double y, double beta, Vec2 target, double depth) {
+  const double per_volume = beta / (gas.dx() * gas.dy() * depth);
+  const GasNodeLattices lattices(gas.grid());
+  const NodeLattice::Cell cu = lattices.u.cell(x, y), cv = lattices.v.cell(x, y);
+  deposit_drag(gas.drag_coefficient_x().values().data(), gas.drag_source_x().values().data(),
+               gas.u().values().data(), lattices.u.stencil(cu), lattices.u.deposit(cu), per_volume, target.x);
+  deposit_drag(gas.drag_coefficient_y().values().data(), gas.drag_source_y().values().data(),
+               gas.v().values().data(), lattices.v.stencil(cv), lattices.v.deposit(cv), per_volume, target.y);
 }
 
 namespace {
 
-// The cells a disk overlaps, [i0, i1] x [j0, j1] (i may leave the grid; j is clamped).
+// The cells a disk overlaps, [i0, i1] x [j0, j1] (i may leave the grid; j is clamped
+// unless the grid wraps vertically).
 struct CellSpan {
   int i0, i1, j0, j1;
 };
-CellSpan cells_touched(const GasGridSpec& g, double inv_dx, double inv_dy, double cx, double cy, double r) {
-  return {floor_to_int((cx - r) * inv_dx), floor_to_int((cx + r) * inv_dx),
-          std::max(0, floor_to_int((cy - r) * inv_dy)), std::min(g.ny - 1, floor_to_int((cy + r) * inv_dy))};
+CellSpan cells_touched(const GasGridSpec& g, double inv_dx, double inv_dy, double cx, double cy, double r,
+                       bool wrap_y) {
+  const int j0 = floor_to_int((cy - r) * inv_dy), j1 = floor_to_int((cy + r) * inv_dy);
+  return {floor_to_int((cx - r) * inv_dx), floor_to_int((cx + r) * inv_dx), wrap_y ? j0 : std::max(0, j0),
+          wrap_y ? j1 : std::min(g.ny - 1, j1)};
 }
 
-int wrapped_column(const GasGridSpec& g, int i, bool wrap) {
-  if (wrap) return ((i % g.nx) + g.nx) % g.nx;
-  return i >= 0 && i < g.nx ? i : -1;
+// A column (row) of the grid, wrapped on a periodic side, or -1 beyond a side without one.
+int wrapped(int k, int n, bool wrap) {
+  if (wrap) return ((k % n) + n) % n;
+  return k >= 0 && k < n ? k : -1;
 }
 
 // Adds one disk's solid area to the cells it overlaps. A disk no wider than a cell touches
 // at most a 2 x 2 block: inside one cell it adds pi r^2, across one grid line its circular
 // segment and the rest (one asin); across a corner, and for wider disks, the closed-form
-// disk-rectangle overlap of each cell.
+// disk-rectangle overlap of each cell. Parts beyond a side without a wrap are ignored.
 void add_solid_area(Field2D& solid, const GasGridSpec& g, double dx, double dy, double inv_dx, double inv_dy,
-                    bool wrap, double cx, double cy, double r) {
-  const CellSpan c = cells_touched(g, inv_dx, inv_dy, cx, cy, r);
+                    bool wrap_x, bool wrap_y, double cx, double cy, double r) {
+  const CellSpan c = cells_touched(g, inv_dx, inv_dy, cx, cy, r, wrap_y);
   // Within one row of cells: the clamped rows must not hide a part below or above the grid.
   const bool one_row = c.j0 == c.j1 && cy - r >= c.j0 * dy && cy + r < (c.j0 + 1) * dy;
-  if (one_row && c.i0 == c.i1 && c.i0 >= 0 && c.i0 < g.nx) {
-    solid(c.i0, c.j0) += std::numbers::pi * r * r;
+  const int row0 = wrapped(c.j0, g.ny, wrap_y);
+  if (one_row && c.i0 == c.i1 && c.i0 >= 0 && c.i0 < g.nx && row0 >= 0) {
+    solid(c.i0, row0) += std::numbers::pi * r * r;
     return;
   }
   const bool across_column_line = one_row && c.i1 == c.i0 + 1;
@@ -119,18 +167,21 @@ void add_solid_area(Field2D& solid, const GasGridSpec& g, double dx, double dy, 
     const double whole = std::numbers::pi * r * r;
     const double first =
         across_column_line ? disk_area_below(c.i1 * dx - cx, r) : disk_area_below(c.j1 * dy - cy, r);
-    const int columns[2] = {wrapped_column(g, c.i0, wrap), wrapped_column(g, c.i1, wrap)};
-    const int rows[2] = {c.j0, c.j1};
+    const int columns[2] = {wrapped(c.i0, g.nx, wrap_x), wrapped(c.i1, g.nx, wrap_x)};
+    const int rows[2] = {row0, wrapped(c.j1, g.ny, wrap_y)};
     const double areas[2] = {first, whole - first};
     for (int k = 0; k < 2; ++k)
-      if (columns[k] >= 0) solid(columns[k], rows[k]) += areas[k];  // none beyond a side without a wrap
+      if (columns[k] >= 0 && rows[k] >= 0) solid(columns[k], rows[k]) += areas[k];
     return;
   }
   for (int i = c.i0; i <= c.i1; ++i) {
-    const int ic = wrapped_column(g, i, wrap);
+    const int ic = wrapped(i, g.nx, wrap_x);
     if (ic < 0) continue;
-    for (int j = c.j0; j <= c.j1; ++j)
-      solid(ic, j) += disk_rectangle_overlap(cx, cy, r, i * dx, j * dy, (i + 1) * dx, (j + 1) * dy);
+    for (int j = c.j0; j <= c.j1; ++j) {
+      const int jc = wrapped(j, g.ny, wrap_y);
+      if (jc < 0) continue;
+      solid(ic, jc) += disk_rectangle_overlap(cx, cy, r, i * dx, j * dy, (i + 1) * dx, (j + 1) * dy);
+    }
   }
 }
 
@@ -139,7 +190,7 @@ void add_solid_area(Field2D& solid, const GasGridSpec& g, double dx, double dy, 
 void compute_void_fraction(const ParticleArrays& p, PorosityModel model, GasSolver& gas, WorkerPool* pool) {
   const GasGridSpec& g = gas.grid();
   const double dx = gas.dx(), dy = gas.dy(), cell = dx * dy, inv_dx = 1.0 / dx, inv_dy = 1.0 / dy;
-  const bool wrap = periodic_x(g);
+  const bool wrap_x = periodic_x(g), wrap_y = g.sides[2].kind == GasBoundaryKind::periodic;
   // The solid area summed per fixed part of the particles, each by the thread that computes
   // its shares (the closed-form areas are the cost), then the parts added cell by cell in
   // part order: the field does not depend on the number of threads, and no particle's
@@ -152,7 +203,7 @@ void compute_void_fraction(const ParticleArrays& p, PorosityModel model, GasSolv
     if (solid.nx() != g.nx || solid.ny() != g.ny) solid = Field2D(g.nx, g.ny);
     solid.fill(0.0);
     for (std::size_t n = begin; n < end; ++n)
-      add_solid_area(solid, g, dx, dy, inv_dx, inv_dy, wrap, p.x[n], p.y[n], p.radius[n]);
+      add_solid_area(solid, g, dx, dy, inv_dx, inv_dy, wrap_x, wrap_y, p.x[n], p.y[n], p.radius[n]);
   };
   if (pool) {
     pool->for_each_fixed_part(p.size(), kFixedSumParts, sum_part);

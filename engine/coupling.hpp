@@ -1,27 +1,32 @@
 #pragma once
 // Two-way coupling between particles and gas (MODEL.md 6): the void fraction from the
 // particle positions, the gas velocity interpolated to a particle from the staggered
-// nodes, and the particle's reaction force returned to the same nodes with the same
-// weights, so that the momentum given to the gas equals the momentum taken from the
-// particles to round-off.
+// nodes, and the particle's reaction returned to the nodes the solver updates, so that
+// the momentum given to the gas equals the momentum taken from the particles to round-off.
+//
+// What a particle feels honours the gas boundary conditions (docs/model.md, "Coupling"):
+// the interpolation reads the ghost nodes and prescribed faces as the solver keeps them
+// (v_ghost = -v_first at a no-slip wall, zero normal velocity on a wall face, the inlet's
+// velocity on the inflow face), so the tangential velocity falls to zero at a wall and the
+// gradients are right in the half-cells next to it. The reaction of a ghost or prescribed
+// node is folded onto the solved node it is made from.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 
-#include "engine/gas_solver.hpp"
 #include "engine/floor_to_int.hpp"
+#include "engine/gas_solver.hpp"
 #include "engine/particles.hpp"
 #include "engine/vec2.hpp"
 #include "engine/void_fraction.hpp"
+#include "engine/wall_interpolation.hpp"
 #include "engine/worker_pool.hpp"
 
 namespace riser {
 
-// Bilinear weights of the four staggered nodes around a point. Weights that would fall on
-// a ghost row or column, or on a face whose velocity the solver prescribes (a wall or an
-// inflow, normal to it), are folded onto the nearest node the solver updates, in
-// interpolation and in reaction alike: then the whole reaction reaches the gas.
+// The four staggered nodes around a point as (i, j) of the field, ghosts included, and
+// their bilinear weights (which sum to 1).
 struct NodeWeights {
   std::array<int, 4> i{}, j{};
   std::array<double, 4> w{};
@@ -35,89 +40,144 @@ struct NodeStencil {
   std::array<double, 4> w{};
 };
 
-// sum_k w_k f[at_k] and f[at_k] -= w_k value, node by node in order: the arithmetic of
-// interpolate_gas_velocity and add_reaction, bit for bit.
+// sum_k w_k f[at_k]: the interpolation from a stencil.
 inline double interpolate(const double* field, const NodeStencil& s) {
   double v = 0.0;
   for (int k = 0; k < 4; ++k) v += s.w[k] * field[s.at[k]];
   return v;
 }
-inline void subtract_weighted(double* field, const NodeStencil& s, double value) {
-  for (int k = 0; k < 4; ++k) field[s.at[k]] -= s.w[k] * value;
-}
 
-// A lattice of nodes at (x0 + a hx, y0 + b hy), a in [a_lo, a_hi], b in [b_lo, b_hi],
-// wrapped with period wrap_a (wrap_b) where the axis is periodic (0: not).
-struct NodeLattice {
-  double x0, y0, inv_hx, inv_hy;
-  int a_lo, a_hi, b_lo, b_hi, wrap_a, wrap_b;
-  int stride;  // the row length of a field on the lattice, ghosts included
-  // The lattice cell (a, b) holding (x, y) before folding, the folded columns and rows of its
-  // corners and the fractions across it.
-  struct Cell {
-    int a, b, a0, a1, b0, b1;
-    double fs, ft;
-    // The bilinear weights of the corners (a0, b0), (a1, b0), (a0, b1), (a1, b1).
-    std::array<double, 4> weights() const { return {(1 - fs) * (1 - ft), fs * (1 - ft), (1 - fs) * ft, fs * ft}; }
-  };
-  Cell cell(double x, double y) const;
-  NodeWeights weights(double x, double y) const;
-  NodeStencil stencil(const Cell& c) const;
+// Where a stencil's nodes send what is deposited on them: node k's value is
+// alpha_k times the value of the solved node at target_k, plus a part the solver
+// prescribes (alpha_k = 1, target_k = at_k for a node the solver updates; -1 for a
+// no-slip wall's ghost, 0 for a prescribed face, +1 for a copied ghost).
+struct DepositStencil {
+  std::array<std::uint32_t, 4> target{};
+  std::array<double, 4> alpha{};
 };
 
-inline NodeLattice::Cell NodeLattice::cell(double x, double y) const {
-  // Bilinear weights on the lattice; indices beyond its range are folded onto its ends, or
-  // wrapped on a periodic axis.
-  const double s = (x - x0) * inv_hx, t = (y - y0) * inv_hy;
-  const int a = floor_to_int(s), b = floor_to_int(t);
-  auto fold = [](int k, int lo, int hi, int wrap) {
-    if (wrap > 0) return ((k % wrap) + wrap) % wrap;
-    return std::clamp(k, lo, hi);
+// One axis of a lattice: nodes at origin + k h. The field stores k in [stored_lo,
+// stored_hi] (one ghost beyond each end); the solver updates k in [solved_lo, solved_hi]
+// (empty when solved_lo > solved_hi). A stored node below solved_lo holds alpha_lo times
+// node solved_lo plus a prescribed part, likewise above; a periodic axis wraps k by wrap.
+struct LatticeAxis {
+  double origin = 0.0, inv_h = 1.0;
+  int stored_lo = 0, stored_hi = 0, solved_lo = 0, solved_hi = 0;
+  double alpha_lo = 1.0, alpha_hi = 1.0;
+  int wrap = 0;  // period (0: not periodic)
+
+  // The stored node k is made from: the solved node and the factor.
+  int target(int k) const { return solved_lo > solved_hi ? std::clamp(k, stored_lo, stored_hi) : std::clamp(k, solved_lo, solved_hi); }
+  double alpha(int k) const {
+    if (solved_lo > solved_hi) return 0.0;
+    return k < solved_lo ? alpha_lo : (k > solved_hi ? alpha_hi : 1.0);
+  }
+};
+
+// A lattice of nodes on both axes with the row length of its field (ghosts included).
+struct NodeLattice {
+  LatticeAxis x, y;
+  int stride = 0;
+  // false: a point beyond the solved nodes reads and deposits on the nearest solved ones
+  // instead of the ghosts (WallInterpolation::nearest_node).
+  bool ghosts = true;
+  // The lattice cell holding a point: its lower corner (a, b), wrapped on a periodic axis,
+  // the corner above (a1, b1), and the fractions across it, clamped to the stored nodes for
+  // points beyond them.
+  struct Cell {
+    int a, b, a1, b1;
+    double fs, ft;
+    // The bilinear weights of the corners (a, b), (a1, b), (a, b1), (a1, b1).
+    std::array<double, 4> weights() const { return {(1 - fs) * (1 - ft), fs * (1 - ft), (1 - fs) * ft, fs * ft}; }
   };
-  // Two columns and two rows, folded once each, make the four nodes.
-  return {a,
-          b,
-          fold(a, a_lo, a_hi, wrap_a),
-          fold(a + 1, a_lo, a_hi, wrap_a),
-          fold(b, b_lo, b_hi, wrap_b),
-          fold(b + 1, b_lo, b_hi, wrap_b),
-          std::clamp(s - a, 0.0, 1.0),
-          std::clamp(t - b, 0.0, 1.0)};
+  Cell cell(double px, double py) const;
+  NodeWeights weights(double px, double py) const;
+  // The corners as offsets into the field's values: what the interpolation reads.
+  NodeStencil stencil(const Cell& c) const;
+  // Whether all four corners are nodes the solver updates (then the deposit goes to the
+  // corners themselves with alpha 1): true for nearly every particle.
+  bool solved(const Cell& c) const {
+    if (!ghosts) return true;
+    auto in = [](const LatticeAxis& ax, int k) { return ax.wrap > 0 || (k >= ax.solved_lo && k <= ax.solved_hi); };
+    return in(x, c.a) && in(x, c.a1) && in(y, c.b) && in(y, c.b1);
+  }
+  DepositStencil deposit(const Cell& c) const;
+  std::uint32_t offset(int i, int j) const { return static_cast<std::uint32_t>((j + 1) * stride + i + 1); }
+};
+
+inline NodeLattice::Cell NodeLattice::cell(double px, double py) const {
+  auto along = [](const LatticeAxis& ax, double p, int& lo, int& hi, double& f) {
+    const double s = (p - ax.origin) * ax.inv_h;
+    const int k = floor_to_int(s);
+    if (ax.wrap > 0) {
+      lo = ((k % ax.wrap) + ax.wrap) % ax.wrap;
+      hi = lo + 1 == ax.wrap ? 0 : lo + 1;
+      f = s - k;
+      return;
+    }
+    // Points beyond the stored nodes (a particle past the outlet before its removal) take
+    // the nearest stored pair's end value.
+    lo = std::clamp(k, ax.stored_lo, ax.stored_hi - 1);
+    hi = lo + 1;
+    f = std::clamp(s - lo, 0.0, 1.0);
+  };
+  Cell c{};
+  along(x, px, c.a, c.a1, c.fs);
+  along(y, py, c.b, c.b1, c.ft);
+  return c;
 }
 
-inline NodeWeights NodeLattice::weights(double x, double y) const {
-  const Cell c = cell(x, y);
+inline NodeWeights NodeLattice::weights(double px, double py) const {
+  const Cell c = cell(px, py);
   NodeWeights nw;
-  nw.i = {c.a0, c.a1, c.a0, c.a1};
-  nw.j = {c.b0, c.b0, c.b1, c.b1};
+  if (ghosts) {
+    nw.i = {c.a, c.a1, c.a, c.a1};
+    nw.j = {c.b, c.b, c.b1, c.b1};
+  } else {
+    nw.i = {x.target(c.a), x.target(c.a1), x.target(c.a), x.target(c.a1)};
+    nw.j = {y.target(c.b), y.target(c.b), y.target(c.b1), y.target(c.b1)};
+  }
   nw.w = c.weights();
   return nw;
 }
 
 inline NodeStencil NodeLattice::stencil(const Cell& c) const {
-  // Field2D's offset of (i, j): (j + 1) (nx + 2) + i + 1.
-  const auto row0 = static_cast<std::uint32_t>((c.b0 + 1) * stride + 1);
-  const auto row1 = static_cast<std::uint32_t>((c.b1 + 1) * stride + 1);
-  const auto a0 = static_cast<std::uint32_t>(c.a0), a1 = static_cast<std::uint32_t>(c.a1);
   NodeStencil st;
-  st.at = {row0 + a0, row0 + a1, row1 + a0, row1 + a1};
+  if (ghosts) {
+    st.at = {offset(c.a, c.b), offset(c.a1, c.b), offset(c.a, c.b1), offset(c.a1, c.b1)};
+  } else {
+    const int ta = x.target(c.a), ta1 = x.target(c.a1), tb = y.target(c.b), tb1 = y.target(c.b1);
+    st.at = {offset(ta, tb), offset(ta1, tb), offset(ta, tb1), offset(ta1, tb1)};
+  }
   st.w = c.weights();
   return st;
 }
 
+inline DepositStencil NodeLattice::deposit(const Cell& c) const {
+  const int ta = x.target(c.a), ta1 = x.target(c.a1), tb = y.target(c.b), tb1 = y.target(c.b1);
+  DepositStencil d;
+  d.target = {offset(ta, tb), offset(ta1, tb), offset(ta, tb1), offset(ta1, tb1)};
+  if (!ghosts) {  // the stencil reads the targets themselves
+    d.alpha = {1.0, 1.0, 1.0, 1.0};
+    return d;
+  }
+  const double xa = x.alpha(c.a), xa1 = x.alpha(c.a1), yb = y.alpha(c.b), yb1 = y.alpha(c.b1);
+  d.alpha = {xa * yb, xa1 * yb, xa * yb1, xa1 * yb1};
+  return d;
+}
+
 // The two staggered lattices of a grid: u nodes at (i dx, (j + 1/2) dy), v nodes at
-// ((i + 1/2) dx, j dy). Built once for a loop over particles: their constants cost
-// divisions and boundary lookups that one particle's weights need not repeat.
+// ((i + 1/2) dx, j dy), with what each side's boundary condition makes of the nodes beyond
+// the solved ones. Built once for a loop over particles.
 struct GasNodeLattices {
-  explicit GasNodeLattices(const GasGridSpec& grid);
+  explicit GasNodeLattices(const GasGridSpec& grid, WallInterpolation wall = WallInterpolation::ghost_nodes);
   NodeLattice u, v;
 };
 
 NodeWeights u_node_weights(const GasGridSpec& grid, double x, double y);
 NodeWeights v_node_weights(const GasGridSpec& grid, double x, double y);
 
-// Both lattices' weights at a point: computed once per particle and step, they serve the
-// interpolation, the gradients and the reaction alike.
+// Both lattices' weights at a point.
 struct GasNodeWeights {
   NodeWeights u, v;
 };
@@ -126,7 +186,9 @@ inline GasNodeWeights gas_node_weights(const GasNodeLattices& lattices, double x
 }
 GasNodeWeights gas_node_weights(const GasGridSpec& grid, double x, double y);
 
-// The gas velocity at (x, y).
+// The gas velocity at (x, y), honouring the boundary conditions through the ghost nodes.
+// The gas's boundary values must be those of its current void fraction
+// (GasSolver::impose_velocity_boundaries), as they are after every step.
 Vec2 interpolate_gas_velocity(const GasSolver& gas, double x, double y);
 Vec2 interpolate_gas_velocity(const GasSolver& gas, const GasNodeWeights& w);
 
@@ -162,10 +224,47 @@ inline GasGradients gas_gradients(const double* u, const NodeStencil& su, const 
                        {v[sv.at[0]], v[sv.at[1]], v[sv.at[2]], v[sv.at[3]]}, sv.w, dx, dy);
 }
 
-// Adds the reaction of a force F (N) exerted by the gas on a particle at (x, y) to the gas
-// momentum source: -F w / (dx dy D) on each node, D the slab depth (MODEL.md 1).
+// A force's reaction on one lattice: -value w_k on the solved node each corner folds onto.
+inline void subtract_folded(double* field, const NodeStencil& s, const DepositStencil& d, double value) {
+  for (int k = 0; k < 4; ++k) field[d.target[k]] -= s.w[k] * value;
+}
+
+// One particle's drag on one lattice, implicit in the gas's new velocity
+// (docs/model.md, "Implicit momentum exchange"): the particle takes the impulse
+// dt beta (u_p - v_target) with u_p = sum_k w_k f_k the interpolated new gas velocity and
+// beta its drag per unit slip of the step; the gas at the solved nodes feels
+// b - beta_node u_node with beta_node += w_k alpha_k beta / V on each corner's target and
+// b += w_k beta (v_target - K) / V, K = sum_k w_k (f_k - alpha_k f_target_k) the part of
+// u_p the boundaries prescribe. Summed over the nodes the gas then loses exactly what the
+// particle gains, whatever the new velocities. `field` holds the gas velocity on the
+// lattice with the boundary values of the new level; per_volume is beta / V.
+inline void deposit_drag(double* beta_field, double* b_field, const double* field, const NodeStencil& s,
+                         const DepositStencil& d, double per_volume, double v_target) {
+  double known = 0.0;
+  for (int k = 0; k < 4; ++k) known += s.w[k] * (field[s.at[k]] - d.alpha[k] * field[d.target[k]]);
+  const double b = per_volume * (v_target - known);
+  for (int k = 0; k < 4; ++k) {
+    beta_field[d.target[k]] += s.w[k] * d.alpha[k] * per_volume;
+    b_field[d.target[k]] += s.w[k] * b;
+  }
+}
+// The same for a stencil whose corners are all solved nodes (alpha 1, no prescribed part).
+inline void deposit_drag_solved(double* beta_field, double* b_field, const NodeStencil& s, double per_volume,
+                                double v_target) {
+  const double b = per_volume * v_target;
+  for (int k = 0; k < 4; ++k) {
+    beta_field[s.at[k]] += s.w[k] * per_volume;
+    b_field[s.at[k]] += s.w[k] * b;
+  }
+}
+
+// Adds the reaction of a force F (N) exerted by the gas on a particle at (x, y) to the gas's
+// explicit momentum source: -F w / (dx dy D) folded onto the solved nodes, D the slab depth
+// (MODEL.md 1).
 void add_reaction(GasSolver& gas, double x, double y, Vec2 force_n, double slab_depth_m);
-void add_reaction(GasSolver& gas, const GasNodeWeights& w, Vec2 force_n, double slab_depth_m);
+// Adds one particle's implicit drag at (x, y) to the gas (deposit_drag on both lattices):
+// drag per unit slip beta_kg_s over the step, toward the particle velocity target_m_s.
+void add_implicit_drag(GasSolver& gas, double x, double y, double beta_kg_s, Vec2 target_m_s, double slab_depth_m);
 
 // Fills the void fraction at the new time level from the particles (exact disk-cell areas,
 // then the porosity model). Parts of particles outside the grid are ignored. A disk inside

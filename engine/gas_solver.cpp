@@ -99,6 +99,12 @@ GasSolver::GasSolver(const GasGridSpec& grid, const GasProperties& gas,
       v_(grid.nx, grid.ny + 1, 0.0),
       src_u_(grid.nx + 1, grid.ny, 0.0),
       src_v_(grid.nx, grid.ny + 1, 0.0),
+      beta_u_(src_u_),
+      beta_v_(src_v_),
+      drag_u_(src_u_),
+      drag_v_(src_v_),
+      keep_u_(grid.nx + 1, grid.ny, 1.0),
+      keep_v_(grid.nx, grid.ny + 1, 1.0),
       u_star_(u_),
       v_star_(v_),
       pcor_(grid.nx, grid.ny, 0.0),
@@ -107,6 +113,11 @@ GasSolver::GasSolver(const GasGridSpec& grid, const GasProperties& gas,
   apply_scalar_boundaries(eps_, false);
   apply_scalar_boundaries(rho_, false);
   apply_scalar_boundaries(p_, true);
+  apply_velocity_boundaries(u_, v_);
+}
+
+void GasSolver::impose_velocity_boundaries() {
+  apply_scalar_boundaries(eps_next_, false);
   apply_velocity_boundaries(u_, v_);
 }
 
@@ -327,11 +338,15 @@ void GasSolver::predict_momentum(double dt, Vec2 g, Field2D& us, Field2D& vs) {
         const double grad_p = (p(i, j) - p(i - 1, j)) * inv_dx;
         // Eq. 10: d(eps rho u)/dt = -div(eps rho u u) - eps grad p - S_p + div(eps sigma) + eps rho
         // g.
+        // The drag b - beta u of the particles taken at the new velocity (implicit): then
+        // no loading makes the exchange overshoot.
         const double m =
-            er_f * u(i, j) + dt * (-conv + visc - eps_f * grad_p + er_f * g.x + src_u_(i, j));
+            er_f * u(i, j) + dt * (-conv + visc - eps_f * grad_p + er_f * g.x + src_u_(i, j) + drag_u_(i, j));
         const double er_next =
             0.5 * (eps_next_(i - 1, j) * rho_(i - 1, j) + eps_next_(i, j) * rho_(i, j));
-        us(i, j) = m / er_next;
+        const double held = er_next + dt * beta_u_(i, j);
+        us(i, j) = m / held;
+        keep_u_(i, j) = er_next / held;
       }
     }
   });
@@ -355,10 +370,12 @@ void GasSolver::predict_momentum(double dt, Vec2 g, Field2D& us, Field2D& vs) {
         const double eps_f = 0.5 * (eps_next_(i, j - 1) + eps_next_(i, j));
         const double grad_p = (p(i, j) - p(i, j - 1)) * inv_dy;
         const double m =
-            er_f * v(i, j) + dt * (-conv + visc - eps_f * grad_p + er_f * g.y + src_v_(i, j));
+            er_f * v(i, j) + dt * (-conv + visc - eps_f * grad_p + er_f * g.y + src_v_(i, j) + drag_v_(i, j));
         const double er_next =
             0.5 * (eps_next_(i, j - 1) * rho_(i, j - 1) + eps_next_(i, j) * rho_(i, j));
-        vs(i, j) = m / er_next;
+        const double held = er_next + dt * beta_v_(i, j);
+        vs(i, j) = m / held;
+        keep_v_(i, j) = er_next / held;
       }
     }
   });
@@ -374,6 +391,10 @@ GasStepReport GasSolver::correct_pressure(double dt, Field2D& us, Field2D& vs) {
   auto rho_face_y = [&](int i, int j) { return 0.5 * (rho_(i, j - 1) + rho_(i, j)); };
   auto eps_face_x = [&](int i, int j) { return 0.5 * (eps_next_(i - 1, j) + eps_next_(i, j)); };
   auto eps_face_y = [&](int i, int j) { return 0.5 * (eps_next_(i, j - 1) + eps_next_(i, j)); };
+  // The share of a correction a face keeps against its particles' drag (predict_momentum);
+  // a periodic side's last face is its first.
+  auto keep_x = [&](int i, int j) { return keep_u_(periodic_x() && i == nx ? 0 : i, j); };
+  auto keep_y = [&](int i, int j) { return keep_v_(i, periodic_y() && j == ny ? 0 : j); };
   const bool out[4] = {grid_.sides[kLeft].kind == GasBoundaryKind::outflow,
                        grid_.sides[kRight].kind == GasBoundaryKind::outflow,
                        grid_.sides[kBottom].kind == GasBoundaryKind::outflow,
@@ -410,10 +431,10 @@ GasStepReport GasSolver::correct_pressure(double dt, Field2D& us, Field2D& vs) {
             d += 2.0 * a;
           return interior ? a : 0.0;
         };
-        west[row] = face(i > 0 || periodic_x(), out[kLeft], eps_face_x(i, j), dt_dx2);
-        face(i < nx - 1 || periodic_x(), out[kRight], eps_face_x(i + 1, j), dt_dx2);
-        south[row] = face(j > 0 || periodic_y(), out[kBottom], eps_face_y(i, j), dt_dy2);
-        face(j < ny - 1 || periodic_y(), out[kTop], eps_face_y(i, j + 1), dt_dy2);
+        west[row] = face(i > 0 || periodic_x(), out[kLeft], eps_face_x(i, j) * keep_x(i, j), dt_dx2);
+        face(i < nx - 1 || periodic_x(), out[kRight], eps_face_x(i + 1, j) * keep_x(i + 1, j), dt_dx2);
+        south[row] = face(j > 0 || periodic_y(), out[kBottom], eps_face_y(i, j) * keep_y(i, j), dt_dy2);
+        face(j < ny - 1 || periodic_y(), out[kTop], eps_face_y(i, j + 1) * keep_y(i, j + 1), dt_dy2);
         diag[row] = d;
       }
     }
@@ -449,7 +470,9 @@ GasStepReport GasSolver::correct_pressure(double dt, Field2D& us, Field2D& vs) {
   const bool correct_bottom = periodic_y() || out[kBottom], correct_top = periodic_y() || out[kTop];
   for_rows(ny, [&](int row_begin, int row_end) {
     for (int j = row_begin; j < row_end; ++j) {
-      auto correct_u = [&](int i) { us(i, j) -= dt / rho_face_x(i, j) * (pcor(i, j) - pcor(i - 1, j)) * inv_dx; };
+      auto correct_u = [&](int i) {
+        us(i, j) -= dt / rho_face_x(i, j) * keep_x(i, j) * (pcor(i, j) - pcor(i - 1, j)) * inv_dx;
+      };
       if (correct_left) correct_u(0);
       for (int i = 1; i < nx; ++i) correct_u(i);
       if (correct_right) correct_u(nx);
@@ -459,7 +482,8 @@ GasStepReport GasSolver::correct_pressure(double dt, Field2D& us, Field2D& vs) {
   for_rows(ny + 1, [&](int row_begin, int row_end) {
     for (int j = row_begin; j < row_end; ++j) {
       if ((j == 0 && !correct_bottom) || (j == ny && !correct_top)) continue;
-      for (int i = 0; i < nx; ++i) vs(i, j) -= dt / rho_face_y(i, j) * (pcor(i, j) - pcor(i, j - 1)) * inv_dy;
+      for (int i = 0; i < nx; ++i)
+        vs(i, j) -= dt / rho_face_y(i, j) * keep_y(i, j) * (pcor(i, j) - pcor(i, j - 1)) * inv_dy;
     }
   });
   return rep;
@@ -552,7 +576,7 @@ void GasSolver::save(ByteWriter& w) const {
   w.put<std::int32_t>(grid_.nx);
   w.put<std::int32_t>(grid_.ny);
   for (const Field2D* f :
-       {&p_, &rho_, &eps_, &eps_next_, &rho_old_, &eps_old_, &u_, &v_, &src_u_, &src_v_})
+       {&p_, &rho_, &eps_, &eps_next_, &rho_old_, &eps_old_, &u_, &v_})
     w.put_vector(f->values());
   pressure_->save(w);
 }
@@ -563,7 +587,7 @@ void GasSolver::restore(ByteReader& r) {
   const auto ny = r.get<std::int32_t>("the gas grid");
   if (nx != grid_.nx || ny != grid_.ny) r.fail("the gas grid", "it differs from the scene's");
   for (Field2D* f :
-       {&p_, &rho_, &eps_, &eps_next_, &rho_old_, &eps_old_, &u_, &v_, &src_u_, &src_v_}) {
+       {&p_, &rho_, &eps_, &eps_next_, &rho_old_, &eps_old_, &u_, &v_}) {
     std::vector<double> values = r.get_vector<double>("a gas field");
     if (values.size() != f->values().size())
       r.fail("a gas field", "its size differs from the grid's");

@@ -99,9 +99,22 @@ class GasSolver {
 
   // The void fraction at the new time level (cell-centred); defaults to 1.
   Field2D& void_fraction_next() { return eps_next_; }
-  // Momentum source per unit volume on u faces (x) and v faces (y): -S_p of Eq. 10.
+  // Explicit momentum source per unit volume on u faces (x) and v faces (y): the part of
+  // -S_p of Eq. 10 that does not depend on the gas velocity (the lift forces' reaction).
   Field2D& source_x() { return src_u_; }
   Field2D& source_y() { return src_v_; }
+  // The particles' drag on the gas, implicit in the new velocity (docs/model.md, "Implicit
+  // momentum exchange"): on each face, per unit volume, the drag is b - beta u^{n+1} with
+  // beta (kg/m^3 s) the drag_coefficient and b (N/m^3) the drag_source. Filled by the
+  // coupling before each step; zero for a gas alone.
+  Field2D& drag_coefficient_x() { return beta_u_; }
+  Field2D& drag_coefficient_y() { return beta_v_; }
+  Field2D& drag_source_x() { return drag_u_; }
+  Field2D& drag_source_y() { return drag_v_; }
+  // Sets the velocity boundary values (inflow faces, ghosts) for the void fraction at the
+  // new time level, so that the coupling reads and deposits against the values this step
+  // will keep (step() imposes the same values again).
+  void impose_velocity_boundaries();
 
   const Field2D& u() const { return u_; }
   const Field2D& v() const { return v_; }
@@ -171,6 +184,11 @@ class GasSolver {
   double dx_, dy_;
   Field2D p_, rho_, eps_, eps_next_, rho_old_, eps_old_;
   Field2D u_, v_, src_u_, src_v_;
+  Field2D beta_u_, beta_v_, drag_u_, drag_v_;
+  // Per face, (eps rho)^{n+1} / ((eps rho)^{n+1} + dt beta): how much of a pressure
+  // correction's push the face keeps against the drag that holds it to its particles
+  // (1 without particles). From predict_momentum to correct_pressure.
+  Field2D keep_u_, keep_v_;
   Field2D u_star_, v_star_, pcor_;  // scratch of step(): predicted velocities, p'
   // Scratch of predict_momentum(), from the old level: eps rho of the cells and corners,
   // and eps times the viscous stresses (sxx, syy in the cells, sxy at the corners).

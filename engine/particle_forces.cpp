@@ -66,6 +66,11 @@ double drag_per_slip_given(double cd, double w, double voidage, double d, const 
   return 0.125 * kPi * d * d * cd * gas.density_kg_m3 * w * voidage;
 }
 
+double stokes_drag_per_slip(double eps, double voidage, double d, const GasState& gas) {
+  // C_d |w| -> 24 mu / (eps rho d) as Re_p -> 0 (Eqs. 3-4), so k -> 3 pi mu d eps^-1 eps^-2.7.
+  return 3.0 * kPi * gas.viscosity_pa_s * d * voidage / eps;
+}
+
 double drag_per_slip(double w, double eps, double voidage, double d, const GasState& gas) {
   return drag_per_slip_given(drag_coefficient(particle_reynolds(eps, w, d, gas)), w, voidage, d, gas);
 }

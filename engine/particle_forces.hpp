@@ -35,6 +35,9 @@ double voidage_function(double eps);
 // drag_coefficients: within a few ulp of voidage_function, not bit for bit).
 void voidage_functions(const double* eps, double* voidage, std::size_t n);
 double drag_per_slip(double slip_speed, double eps, double voidage, double diameter_m, const GasState& gas);
+// The limit of drag_per_slip at zero slip (Stokes' law with Eq. 2's voidage function and
+// the eps of Eq. 4): 3 pi mu_g d voidage / eps.
+double stokes_drag_per_slip(double eps, double voidage, double diameter_m, const GasState& gas);
 // drag_per_slip with its drag coefficient computed beforehand, drag_coefficient(Re_p), bit
 // for bit, so that a loop can compute the coefficients of many particles in one pass.
 double drag_per_slip_given(double drag_coefficient, double slip_speed, double voidage, double diameter_m,

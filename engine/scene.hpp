@@ -14,6 +14,7 @@
 #include "engine/gas_solver.hpp"
 #include "engine/vec2.hpp"
 #include "engine/void_fraction.hpp"
+#include "engine/wall_interpolation.hpp"
 
 namespace riser {
 
@@ -83,6 +84,7 @@ struct ForceSpec {
   bool needs_gradients() const { return shear_lift || magnus_lift || fluid_torque; }
   bool two_way = true;  // false: the gas does not feel the particles' reaction
   PorosityModel porosity = PorosityModel::hoomans3d;
+  WallInterpolation wall_interpolation = WallInterpolation::ghost_nodes;
 };
 
 // Particle feed at the bottom (MODEL.md 7): G_s W D / m particles per second, D = d_p.

@@ -674,6 +674,9 @@ Scene build_scene(toml::table& root, const std::string& source_name,
     s.forces.fluid_torque = r.flag("fluid_torque", false);
     s.forces.porosity = r.choice("porosity_model", PorosityModel::hoomans3d,
                                  {{"hoomans3d", PorosityModel::hoomans3d}, {"two_d", PorosityModel::two_d}});
+    s.forces.wall_interpolation =
+        r.choice("wall_interpolation", WallInterpolation::ghost_nodes,
+                 {{"ghost_nodes", WallInterpolation::ghost_nodes}, {"nearest_node", WallInterpolation::nearest_node}});
     r.finish();
   }
   if (const toml::table* t = top.subtable("feed")) {

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -216,29 +216,20 @@ void Simulation::update_feed_velocity() {
 
 void Simulation::build_stages() {
   stages_.clear();
-  // MODEL.md 3: (1) gas, (2) external forces, (3) free flight with collisions,
-  // (4) feed and removal. Stages a scene does not need are left out.
-  auto add = [&](StageKind kind, const char* name) {
-    stages_.push_back({kind, profile_.add_stage(name)});
-  };
-  if (gas_) {
-    add(StageKind::void_fraction, "void_fraction");
-    add(StageKind::gas_solve, "gas_solve");
-  }
-  // Interpolation, the forces of the gas and their reaction: MODEL.md 3 step 2 with step 1's gas.
-  const bool sources = gas_ && (scene_.forces.drag || scene_.forces.needs_gradients()) && scene_.forces.two_way;
-  if (gas_ && (scene_.forces.drag || scene_.forces.needs_gradients())) add(StageKind::gas_forces, "gas_forces");
-  if (scene_.has_gravity())
-    add(StageKind::external_forces, "external_forces");
-  if (sources) {
-    // The reaction on the gas needs only what gas_forces kept, and the free flight's
-    // events run on one thread: the two share the step side by side (its seconds are the
-    // worker's, so the profile then adds up to more than the wall time).
-    stages_.push_back({StageKind::free_flight_beside_sources, profile_.add_stage("free_flight"),
-                       profile_.add_stage("gas_sources")});
-  } else {
-    add(StageKind::free_flight, "free_flight");
-  }
+  // MODEL.md 3: (1) gas, (2) external forces, (3) free flight with collisions, (4) feed and
+  // removal, with (1) and (2) solved together for the drag (docs/model.md, "The step").
+  // Stages a scene does not need are left out.
+  auto add = [&](StageKind kind, const char* name) { stages_.push_back({kind, profile_.add_stage(name)}); };
+  const bool gas_forces = gas_ && (scene_.forces.drag || scene_.forces.needs_gradients());
+  if (scene_.has_gravity()) add(StageKind::external_forces, "external_forces");
+  if (gas_) add(StageKind::void_fraction, "void_fraction");
+  // Every force of the gas at the present slip, and what the particles deposit on the gas.
+  if (gas_forces) add(StageKind::gas_forces, "gas_forces");
+  if (gas_forces && scene_.forces.two_way) add(StageKind::gas_sources, "gas_sources");
+  if (gas_) add(StageKind::gas_solve, "gas_solve");
+  // The particles' side of the implicit drag, from the new gas.
+  if (gas_ && scene_.forces.drag) add(StageKind::drag_update, "drag_update");
+  add(StageKind::free_flight, "free_flight");
   if (scene_.domain.has_outflow()) add(StageKind::outflow, "outflow");
   if (feed_rate_ > 0.0) add(StageKind::feed, "feed");
 }
@@ -248,29 +239,15 @@ void Simulation::step() {
   for (const Stage& s : stages_) {
     StageTimer timer(profile_, s.profile_slot);
     switch (s.kind) {
+      case StageKind::external_forces: apply_external_forces(); break;
       case StageKind::void_fraction:
         compute_void_fraction(particles_, scene_.forces.porosity, *gas_, pool_.get());
         break;
+      case StageKind::gas_forces: apply_gas_forces(); break;
+      case StageKind::gas_sources: return_gas_sources(); break;
       case StageKind::gas_solve: gas_report_ = gas_->step(scene_.dt_s, scene_.gravity_m_s2); break;
-      case StageKind::gas_forces:
-        apply_gas_forces();
-        if (!particles_.empty()) driver_.invalidate();
-        break;
-      case StageKind::external_forces: apply_external_forces(); break;
+      case StageKind::drag_update: update_drag(); break;
       case StageKind::free_flight: driver_.advance_to(t_end); break;
-      case StageKind::free_flight_beside_sources: {
-        driver_.prepare(t_end);
-        double sources_s = 0.0;
-        pool_->side_by_side([&] { driver_.process_events(t_end); },
-                            [&] {
-                              const auto start = std::chrono::steady_clock::now();
-                              return_gas_sources();
-                              sources_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-                            });
-        driver_.synchronize(t_end);
-        profile_.add(s.second_slot, sources_s);
-        break;
-      }
       case StageKind::outflow: remove_outflow(); break;
       case StageKind::feed: feed_particles(); break;
     }
@@ -301,21 +278,29 @@ void Simulation::apply_external_forces() {
 }
 
 void Simulation::apply_gas_forces() {
-  // MODEL.md 4, Eq. 1 with Eqs. 2, 5, 6 and 8: explicit first order, the gas velocity
-  // interpolated to each particle (MODEL.md 6) and eps of the particle's gas cell. The
-  // forces are kept for gas_sources, whose reaction drives the next gas step.
+  // MODEL.md 4, Eq. 1 with Eqs. 2, 5, 6 and 8, the gas velocity interpolated to each
+  // particle (MODEL.md 6) and eps of the particle's gas cell. The drag is implicit in the
+  // new gas and particle velocities (docs/model.md, "Implicit momentum exchange"): here,
+  // before the gas step, each particle's drag per unit slip k is taken at its present slip,
+  // the lift forces move it explicitly to v~ = v + dt F_lift / m (gravity has already), and
+  // its drag is deposited on the gas as b - beta u^{n+1}; update_drag then gives it
+  // v' = (v~ + c u') / (1 + c), c = dt k / m, from the new gas u'. The impulse it takes,
+  // dt beta (u' - v~) with beta = k / (1 + c), is then exactly what the gas loses.
   GasSolver& gas = *gas_;
+  gas.impose_velocity_boundaries();
   const GasState state{scene_.gas.properties.density(), scene_.gas.properties.viscosity_pa_s};
-  const Field2D& eps = gas.void_fraction();
+  const Field2D& eps = gas.void_fraction_next();
   const int nx = gas.grid().nx, ny = gas.grid().ny;
   const double dt = scene_.dt_s;
   const ForceSpec& forces = scene_.forces;
-  const GasNodeLattices lattices(gas.grid());
+  const GasNodeLattices lattices(gas.grid(), scene_.forces.wall_interpolation);
   const double gas_dx = gas.dx(), gas_dy = gas.dy();
   const double cell_area = gas_dx * gas_dy;
   const double* gas_u = gas.u().values().data();
   const double* gas_v = gas.v().values().data();
   const bool reaction = scene_.forces.two_way;
+  const bool lift = forces.shear_lift || forces.magnus_lift;
+  drag_rate_.resize(particles_.size());
   if (forces.drag) {
     // Eq. 2's voidage function of every gas cell, once per step, rows shared among the
     // threads: particles met in slot order change cells too often for a cache of one.
@@ -330,32 +315,25 @@ void Simulation::apply_gas_forces() {
         GasSolver::kMinParallelRows);
   }
   // Each particle's force depends on its own state and the gas alone: the loop is shared
-  // among the threads, each writing only its own particles and its part's reaction.
+  // among the threads, each writing only its own particles and its part's deposits.
   pool_->for_each_fixed_part(particles_.size(), kFixedSumParts, [&](std::size_t part, std::size_t begin,
                                                                     std::size_t end) {
-    Field2D& reaction_x = reaction_x_[part];
-    Field2D& reaction_y = reaction_y_[part];
-    // The stiffest particle, the first of equals, kept here rather than in a pass over
-    // every particle afterwards: a NaN counts as the stiffest (check_drag_stability).
-    Stiffest stiffest{0.0, begin};
-    auto offer_stiffness = [&](double dt_over_tau, std::size_t slot) {
-      if (!std::isnan(stiffest.dt_over_tau) && (std::isnan(dt_over_tau) || dt_over_tau > stiffest.dt_over_tau))
-        stiffest = {dt_over_tau, slot};
-    };
-    if (reaction) {
-      if (reaction_x.values().size() != gas.source_x().values().size()) {
-        reaction_x = gas.source_x();
-        reaction_y = gas.source_y();
-      }
-      reaction_x.fill(0.0);
-      reaction_y.fill(0.0);
-    }
+    PartDeposits& dep = deposits_[part];
+    double stiffest = 0.0;  // the largest dt / tau of the part's particles
+    if (reaction) dep.clear_for(gas, forces.drag, lift);
+    double* beta_u = dep.beta_u.values().data();
+    double* beta_v = dep.beta_v.values().data();
+    double* drag_u = dep.drag_u.values().data();
+    double* drag_v = dep.drag_v.values().data();
+    double* force_u = dep.force_u.values().data();
+    double* force_v = dep.force_v.values().data();
     // In blocks, one pass per part: each particle's force is a long chain of dependent
     // latencies (a square root, a log and an exp, two divisions), and a pass over a block
     // lets the core overlap the chains of many particles and take the drag coefficients'
     // powers two at a time (drag_coefficients).
     constexpr std::size_t kBlock = 64;
     struct Slip {
+      NodeLattice::Cell u_cell, v_cell;
       NodeStencil u_nodes, v_nodes;
       Vec2 w;
       double speed, eps, voidage, diameter;
@@ -366,15 +344,17 @@ void Simulation::apply_gas_forces() {
       for (std::size_t k = 0; k < n; ++k) {
         const std::size_t i = b + k;
         const double x = particles_.x[i], y = particles_.y[i];
-        const NodeLattice::Cell u_cell = lattices.u.cell(x, y), v_cell = lattices.v.cell(x, y);
-        // The u lattice's columns and the v lattice's rows are the gas cells' (both start at 0).
-        const int ci = std::clamp(u_cell.a, 0, nx - 1);
-        const int cj = std::clamp(v_cell.b, 0, ny - 1);
         Slip& s = block[k];
+        s.u_cell = lattices.u.cell(x, y);
+        s.v_cell = lattices.v.cell(x, y);
+        // The gas cell holding the particle: the u lattice's columns and the v lattice's
+        // rows are the cells' (both start at 0).
+        const int ci = std::clamp(s.u_cell.a, 0, nx - 1);
+        const int cj = std::clamp(s.v_cell.b, 0, ny - 1);
         s.diameter = 2.0 * particles_.radius[i];
         s.eps = eps(ci, cj);
-        s.u_nodes = lattices.u.stencil(u_cell);
-        s.v_nodes = lattices.v.stencil(v_cell);
+        s.u_nodes = lattices.u.stencil(s.u_cell);
+        s.v_nodes = lattices.v.stencil(s.v_cell);
         s.w = Vec2{interpolate(gas_u, s.u_nodes), interpolate(gas_v, s.v_nodes)} -
               Vec2{particles_.vx[i], particles_.vy[i]};
         s.speed = norm(s.w);
@@ -391,81 +371,118 @@ void Simulation::apply_gas_forces() {
         const Slip& s = block[k];
         const double d = s.diameter, e = s.eps;
         const Vec2 slip = s.w;
-        const double inv_m = 1.0 / particles_.mass[i];  // one division for the stiffness and the update
-        Vec2 f;
-        if (forces.drag && s.speed > 0.0) {
-          const double k_slip = drag_per_slip_given(drag_coefficient[k], s.speed, s.voidage, d, state);
-          f = k_slip * slip;
-          // dt / tau of the explicit drag update, tau = m |w| / |F_drag| = m / k (engine/stability.hpp).
-          offer_stiffness(dt * k_slip * inv_m, i);
-        }
+        const double inv_m = 1.0 / particles_.mass[i];
+        Vec2 f_lift;
         if (forces.needs_gradients()) {
-          // Gradients only when a lift force or the torque is on (issue 3: skip what is unused).
+          // Gradients only when a lift force or the torque is on (skip what is unused).
           const GasGradients grad = gas_gradients(gas_u, s.u_nodes, gas_v, s.v_nodes, gas_dx, gas_dy);
           // Eq. 7: omega_r = omega - (1/2) curl u.
           const double omega_r = particles_.omega[i] - 0.5 * grad.vorticity;
-          if (forces.shear_lift) f += shear_lift_force(slip, grad.dvdx, e, d, state);
-          if (forces.magnus_lift) f += magnus_force(slip, omega_r, e, d, state);
+          if (forces.shear_lift) f_lift += shear_lift_force(slip, grad.dvdx, e, d, state);
+          if (forces.magnus_lift) f_lift += magnus_force(slip, omega_r, e, d, state);
           if (forces.fluid_torque)
             particles_.omega[i] += dt * fluid_torque(omega_r, d, state) / particles_.inertia[i];
         }
+        // v~: every force but the drag, explicitly.
         const double dt_over_m = dt * inv_m;
-        particles_.vx[i] += dt_over_m * f.x;
-        particles_.vy[i] += dt_over_m * f.y;
-        if (reaction) {
+        const Vec2 target{particles_.vx[i] + dt_over_m * f_lift.x, particles_.vy[i] + dt_over_m * f_lift.y};
+        particles_.vx[i] = target.x;
+        particles_.vy[i] = target.y;
+        double c = 0.0;
+        if (forces.drag) {
+          // Eq. 2's force per unit slip; at zero slip its limit, Stokes' law with the voidage.
+          const double k_slip = s.speed > 0.0 ? drag_per_slip_given(drag_coefficient[k], s.speed, s.voidage, d, state)
+                                              : stokes_drag_per_slip(e, s.voidage, d, state);
+          c = dt * k_slip * inv_m;  // dt / tau of the particle's own relaxation
+          stiffest = std::max(stiffest, c);
+          if (reaction) {
+            const double per_volume = k_slip / (1.0 + c) / (cell_area * d);
+            if (lattices.u.solved(s.u_cell)) {
+              deposit_drag_solved(beta_u, drag_u, s.u_nodes, per_volume, target.x);
+            } else {
+              deposit_drag(beta_u, drag_u, gas_u, s.u_nodes, lattices.u.deposit(s.u_cell), per_volume, target.x);
+            }
+            if (lattices.v.solved(s.v_cell)) {
+              deposit_drag_solved(beta_v, drag_v, s.v_nodes, per_volume, target.y);
+            } else {
+              deposit_drag(beta_v, drag_v, gas_v, s.v_nodes, lattices.v.deposit(s.v_cell), per_volume, target.y);
+            }
+          }
+        }
+        drag_rate_[i] = c;
+        if (reaction && lift) {
           const double per_volume = 1.0 / (cell_area * d);
-          subtract_weighted(reaction_x.values().data(), s.u_nodes, f.x * per_volume);
-          subtract_weighted(reaction_y.values().data(), s.v_nodes, f.y * per_volume);
+          subtract_folded(force_u, s.u_nodes, lattices.u.deposit(s.u_cell), f_lift.x * per_volume);
+          subtract_folded(force_v, s.v_nodes, lattices.v.deposit(s.v_cell), f_lift.y * per_volume);
         }
       }
     }
     stiffest_[part] = stiffest;
   });
-  check_drag_stability();
+  // The largest dt / tau of the particles' own relaxation: no longer a limit (the update is
+  // implicit), kept as the measure of how stiff the coupling was.
+  for (double part : stiffest_) max_drag_stiffness_ = std::max(max_drag_stiffness_, part);
+  if (!particles_.empty()) driver_.invalidate();
 }
 
-void Simulation::check_drag_stability() {
-  // The explicit update w_{n+1} = (1 - dt/tau) w_n diverges for dt/tau > 2: stop before
-  // free flight carries the overshoot into the collisions, and say which particle.
-  if (particles_.empty()) return;
-  Stiffest worst = stiffest_[0];  // the parts in order: the first of equals, a NaN first
-  for (std::size_t part = 1; part < kFixedSumParts; ++part)
-    if (!std::isnan(worst.dt_over_tau) &&
-        (std::isnan(stiffest_[part].dt_over_tau) || stiffest_[part].dt_over_tau > worst.dt_over_tau))
-      worst = stiffest_[part];
-  max_drag_stiffness_ = std::max(max_drag_stiffness_, worst.dt_over_tau);
-  if (!(worst.dt_over_tau <= 2.0)) {
-    const std::size_t i = worst.slot;
-    const double tau = scene_.dt_s / worst.dt_over_tau;
-    throw StepFailure(fmt::format(
-        "the drag update went unstable at t = {:g} s: particle {} at ({:g}, {:g}) m, velocity ({:g}, {:g}) m/s, "
-        "relaxes its slip in tau = {:.3g} s, and the explicit force step needs dt <= 2 tau = {:.3g} s "
-        "(dt = {:g} s); reduce time.dt",
-        time(), particles_.id[i], particles_.x[i], particles_.y[i], particles_.vx[i], particles_.vy[i], tau,
-        2.0 * tau, scene_.dt_s));
+void Simulation::PartDeposits::clear_for(const GasSolver& gas, bool drag, bool lift) {
+  for (auto [field, like, used] : {std::tuple{&beta_u, &gas.u(), drag}, std::tuple{&beta_v, &gas.v(), drag},
+                                   std::tuple{&drag_u, &gas.u(), drag}, std::tuple{&drag_v, &gas.v(), drag},
+                                   std::tuple{&force_u, &gas.u(), lift}, std::tuple{&force_v, &gas.v(), lift}}) {
+    if (!used) {
+      *field = Field2D();
+      continue;
+    }
+    if (field->nx() != like->nx() || field->ny() != like->ny()) *field = Field2D(like->nx(), like->ny());
+    field->fill(0.0);
   }
 }
 
 void Simulation::return_gas_sources() {
-  // MODEL.md 6: each particle's reaction on the nodes it was interpolated from, with the
-  // same weights, summed by gas_forces per part of the slots in slot order; the parts are
-  // added here in part order.
+  // MODEL.md 6: each particle's drag and lift on the gas nodes, summed by gas_forces per part
+  // of the slots in slot order; the parts are added here in part order (the same sums on
+  // any number of threads). A field no part used is zero.
   GasSolver& gas = *gas_;
-  std::vector<double>& sx = gas.source_x().values();
-  std::vector<double>& sy = gas.source_y().values();
-  if (reaction_x_[0].values().size() != sx.size()) {  // no forces yet
-    std::fill(sx.begin(), sx.end(), 0.0);
-    std::fill(sy.begin(), sy.end(), 0.0);
-    return;
-  }
-  sx = reaction_x_[0].values();
-  sy = reaction_y_[0].values();
-  for (std::size_t p = 1; p < kFixedSumParts; ++p) {
-    const std::vector<double>& rx = reaction_x_[p].values();
-    const std::vector<double>& ry = reaction_y_[p].values();
-    for (std::size_t k = 0; k < sx.size(); ++k) sx[k] += rx[k];
-    for (std::size_t k = 0; k < sy.size(); ++k) sy[k] += ry[k];
-  }
+  auto add_parts = [&](Field2D& into, Field2D PartDeposits::*member) {
+    std::vector<double>& out = into.values();
+    const std::vector<double>& first = (deposits_[0].*member).values();
+    if (first.size() != out.size()) {
+      std::fill(out.begin(), out.end(), 0.0);
+      return;
+    }
+    out = first;
+    for (std::size_t p = 1; p < kFixedSumParts; ++p) {
+      const std::vector<double>& more = (deposits_[p].*member).values();
+      for (std::size_t k = 0; k < out.size(); ++k) out[k] += more[k];
+    }
+  };
+  add_parts(gas.drag_coefficient_x(), &PartDeposits::beta_u);
+  add_parts(gas.drag_coefficient_y(), &PartDeposits::beta_v);
+  add_parts(gas.drag_source_x(), &PartDeposits::drag_u);
+  add_parts(gas.drag_source_y(), &PartDeposits::drag_v);
+  add_parts(gas.source_x(), &PartDeposits::force_u);
+  add_parts(gas.source_y(), &PartDeposits::force_v);
+}
+
+void Simulation::update_drag() {
+  // The particles' side of the implicit drag (apply_gas_forces): v' = (v~ + c u') / (1 + c)
+  // with u' the new gas velocity at the particle, interpolated as the deposit was.
+  const GasSolver& gas = *gas_;
+  const GasNodeLattices lattices(gas.grid(), scene_.forces.wall_interpolation);
+  const double* gas_u = gas.u().values().data();
+  const double* gas_v = gas.v().values().data();
+  pool_->for_each_chunk(particles_.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const double x = particles_.x[i], y = particles_.y[i];
+      const double ux = interpolate(gas_u, lattices.u.stencil(lattices.u.cell(x, y)));
+      const double uy = interpolate(gas_v, lattices.v.stencil(lattices.v.cell(x, y)));
+      const double c = drag_rate_[i];
+      const double keep = 1.0 / (1.0 + c);
+      particles_.vx[i] = (particles_.vx[i] + c * ux) * keep;
+      particles_.vy[i] = (particles_.vy[i] + c * uy) * keep;
+    }
+  });
+  if (!particles_.empty()) driver_.invalidate();
 }
 
 void Simulation::remove_outflow() {

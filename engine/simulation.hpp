@@ -54,8 +54,9 @@ class Simulation {
   // The gas phase, or nullptr when the scene has none.
   const GasSolver* gas() const { return gas_.get(); }
   const GasStepReport& last_gas_report() const { return gas_report_; }
-  // The largest dt / tau of the explicit drag update so far (unstable above 2): the margin
-  // this run kept (not checkpointed; a resumed run counts from the resume).
+  // The largest dt / tau of a particle's drag relaxation so far: how stiff the coupling was
+  // (the implicit update is stable at any value; not checkpointed, a resumed run counts
+  // from the resume).
   double max_drag_stiffness() const { return max_drag_stiffness_; }
 
   // Live changes, applied from the next step on.
@@ -83,25 +84,25 @@ class Simulation {
   explicit Simulation(Resumed&& parts);
 
   enum class StageKind {
-    void_fraction,
-    gas_solve,
-    gas_forces,
     external_forces,
+    void_fraction,
+    gas_forces,
+    gas_sources,
+    gas_solve,
+    drag_update,
     free_flight,
-    free_flight_beside_sources,  // the free flight's events and gas_sources at once
     outflow,
     feed
   };
   struct Stage {
     StageKind kind;
     int profile_slot;
-    int second_slot = -1;  // free_flight_beside_sources: gas_sources' slot
   };
   void build_stages();
   void apply_external_forces();
   void apply_gas_forces();
   void return_gas_sources();
-  void check_drag_stability();
+  void update_drag();
   void remove_outflow();
   void feed_particles();
   void update_feed_velocity();
@@ -123,18 +124,21 @@ class Simulation {
   Random feed_rng_{0};
   std::unique_ptr<GasSolver> gas_;
   GasStepReport gas_report_;
-  // The gas's reaction to the forces, from gas_forces to gas_sources in one step: summed
-  // per part of the particle slots by the thread that computed their forces (data kept per
-  // particle would cross between the cores twice a step), then the parts added in order.
-  // The parts are fixed (kFixedSumParts), not one per thread, so that the sums do not
-  // depend on the number of threads.
-  std::array<Field2D, kFixedSumParts> reaction_x_, reaction_y_;
-  // Per part of the force loop: its stiffest particle's dt / tau of the drag update.
-  struct Stiffest {
-    double dt_over_tau = 0.0;
-    std::size_t slot = 0;
+  // What the particles deposit on the gas in one step, from gas_forces to gas_sources:
+  // summed per part of the particle slots by the thread that computed their forces (data
+  // kept per particle would cross between the cores twice a step), then the parts added in
+  // order. The parts are fixed (kFixedSumParts), not one per thread, so that the sums do
+  // not depend on the number of threads. Fields a scene does not use stay empty.
+  struct PartDeposits {
+    Field2D beta_u, beta_v, drag_u, drag_v;  // the implicit drag: coefficient and source
+    Field2D force_u, force_v;                // the lift forces' reaction
+    void clear_for(const GasSolver& gas, bool drag, bool lift);
   };
-  std::array<Stiffest, kFixedSumParts> stiffest_;
+  std::array<PartDeposits, kFixedSumParts> deposits_;
+  // Per particle slot, from gas_forces to drag_update: c = dt k / m of its drag this step.
+  std::vector<double> drag_rate_;
+  // Per part of the force loop: its stiffest particle's dt / tau of the drag.
+  std::array<double, kFixedSumParts> stiffest_{};
   std::vector<double> voidage_;                    // per gas cell: eps^-2.7, row by row
   std::vector<std::vector<std::size_t>> leaving_;  // per part: slots past an outflow side
   double max_drag_stiffness_ = 0.0;          // the largest seen by this process

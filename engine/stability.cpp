@@ -29,35 +29,9 @@ std::optional<DtLimit> gas_dt_limit(const Scene& s) {
   return l;
 }
 
-std::optional<DtLimit> drag_dt_limit(const Scene& s) {
-  if (!s.gas.enabled || !s.forces.drag) return std::nullopt;
-  const double d = s.particles.diameter_m;
-  const double m = sphere_mass(d, s.particles.density_kg_m3);
-  const GasState air{s.gas.properties.density(), s.gas.properties.viscosity_pa_s};
-  const double g = std::hypot(s.gravity_m_s2.x, s.gravity_m_s2.y);
-  double tau;
-  std::string slip_text;
-  if (g > 0.0) {
-    const double w = terminal_velocity(d, s.particles.density_kg_m3, g, air);
-    tau = m * w / norm(drag_force({0.0, w}, 1.0, d, air));
-    slip_text = fmt::format("at the terminal slip {:.3g} m/s", w);
-  } else {
-    // Stokes: F = 3 pi mu d w, tau = m / (3 pi mu d).
-    tau = m / (3.0 * std::numbers::pi * air.viscosity_pa_s * d);
-    slip_text = "in the Stokes limit";
-  }
-  DtLimit l;
-  l.max_dt_s = 2.0 * tau;
-  l.reason = fmt::format("the drag relaxes a {:g} mm particle's slip in tau = {:.3g} s ({} in clear gas), and the "
-                         "explicit force step diverges above 2 tau = {:.3g} s",
-                         d * 1e3, tau, slip_text, l.max_dt_s);
-  l.remedy = fmt::format("use time.dt <= {:.3g} s (well below it for accuracy)", l.max_dt_s);
-  return l;
-}
-
 std::vector<std::string> dt_limit_violations(const Scene& s) {
   std::vector<std::string> out;
-  for (const auto& limit : {gas_dt_limit(s), drag_dt_limit(s)})
+  for (const auto& limit : {gas_dt_limit(s)})
     if (limit && s.dt_s > limit->max_dt_s)
       out.push_back(fmt::format("{:g} s cannot be stable: {}; {}", s.dt_s, limit->reason, limit->remedy));
   return out;
@@ -69,8 +43,7 @@ std::string gas_hint(const GasSolver& gas, double dt) {
   const double stable = gas.stable_dt();
   return fmt::format("the gas's own explicit limit for the flow reached is {:.3g} s against dt = {:g} s{}", stable,
                      dt,
-                     dt > stable ? ": dt is above it; reduce time.dt"
-                                 : "; the coupling with dense packed particles may need a smaller dt");
+                     dt > stable ? ": dt is above it; reduce time.dt" : "");
 }
 
 }  // namespace

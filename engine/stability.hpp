@@ -3,9 +3,10 @@
 // state, checked after every step (docs/stability.md).
 //
 // Before the run only limits that no state of the run can escape are enforced: a dt above
-// them cannot be stable. A run may still reach a state whose own limits are tighter (a
-// packed cell couples gas and particles far more strongly than a dilute one); the health
-// check stops it there with a diagnostic instead of letting garbage propagate.
+// them cannot be stable. The drag needs none: it is implicit in the gas's and the
+// particles' new velocities, stable at any loading. A run may still reach a state whose
+// own limits are tighter (a gas jet faster than the inlet); the health check stops it
+// there with a diagnostic instead of letting garbage propagate.
 #include <optional>
 #include <string>
 
@@ -27,12 +28,6 @@ struct DtLimit {
 // dt <= 1 / (2 nu (1/dx^2 + 1/dy^2) + U (1/dx + 1/dy)), with U the fastest speed the
 // boundaries impose (the interstitial speed is never below the superficial inlet speed).
 std::optional<DtLimit> gas_dt_limit(const Scene& s);
-
-// The explicit drag update v += dt F/m (MODEL.md 3 step 1) relaxes the slip as
-// w_{n+1} = (1 - dt/tau) w_n: it diverges for dt > 2 tau. tau = m w / |F(w)| is largest,
-// and the limit mildest, in a dilute gas (eps = 1) at the smallest slip a particle can have
-// in flight, the terminal slip (or the Stokes limit without gravity).
-std::optional<DtLimit> drag_dt_limit(const Scene& s);
 
 // Every limit the scene's dt exceeds, as "time.dt = X s exceeds ..." messages.
 std::vector<std::string> dt_limit_violations(const Scene& s);

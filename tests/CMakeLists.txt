@@ -23,6 +23,7 @@ add_executable(engine_tests
   test_particle_forces.cpp
   test_scene_loader.cpp
   test_snapshot.cpp
+  test_stability.cpp
   test_void_fraction.cpp
   test_wall_impacts.cpp
 )

@@ -273,7 +273,7 @@ TEST(StressDt, FromVerySmallToTheLargestAccepted) {
   const fs::path scene = kData / "packed-inflow.toml";
   const Scene base = load_scene(scene, {"gas.inflow_velocity=1.0"});
   double largest = 1e300;
-  for (const auto& l : {gas_dt_limit(base), drag_dt_limit(base)})
+  for (const auto& l : {gas_dt_limit(base)})
     if (l) largest = std::min(largest, l->max_dt_s);
   ASSERT_LT(largest, 1e300);
   EXPECT_THROW(load_scene(scene, {"gas.inflow_velocity=1.0", fmt::format("time.dt={:.17g}", largest * 1.01)}),

@@ -495,20 +495,22 @@ TEST(Cli, ADtThatCannotBeStableIsRefusedAtLoadTime) {
   EXPECT_EQ(riser("check " + riser_scene + " --set time.dt=4e-4").status, 0);
 }
 
-TEST(Cli, ARunThatGoesUnstableStopsWithADiagnosticAndACheckpoint) {
-  // A packed bed at a dt the load-time limits allow but the packed state does not.
+TEST(Cli, ARunThatFailsAStepStopsWithADiagnosticAndACheckpoint) {
+  // A packed bed settling in a weak gas stream, with an event cap far below its bursts of
+  // collisions: a step fails deterministically, and the run says why and keeps its last
+  // sound state.
   const auto dir = temp_dir("unstable");
   const std::string scene = std::string(RISER_TEST_DATA_DIR) + "/packed-inflow.toml";
-  auto r = riser("run " + scene + " -q --set gas.inflow_velocity=1.0 --set time.dt=1e-3 --out " +
-                 dir.string());
+  const std::string failing = " --set gas.inflow_velocity=1.0 --set engine.max_events_per_step=20";
+  auto r = riser("run " + scene + " -q" + failing + " --out " + dir.string());
   EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_NE(r.output.find("went unstable at t = "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("reduce time.dt"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the run stopped: at t = "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("engine.max_events_per_step = 20"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("the last sound state, t = 0 s"), std::string::npos) << r.output;
   // The checkpoint holds that state: it loads, and continuing fails the same way.
   r = riser("run --resume " + (dir / "checkpoint.rck").string() + " -q --out " + (dir / "again").string());
   EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_NE(r.output.find("went unstable at t = "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("engine.max_events_per_step = 20"), std::string::npos) << r.output;
 }
 
 TEST(Cli, CheckValidatesWithoutRunning) {

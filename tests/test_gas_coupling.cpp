@@ -1,8 +1,10 @@
 // The gas phase inside a run: stages, one-way settling against Eq. 1, and two-way coupling.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "engine/particle_forces.hpp"
 #include "engine/run_recorder.hpp"
@@ -72,41 +74,134 @@ TEST(GasCoupling, SettlingParticleReachesTerminalVelocityAndFollowsEq1) {
   for (const auto& name : sim.profile().names()) EXPECT_NE(name, "gas_sources");
 }
 
-TEST(GasCoupling, TwoWayCouplingHandsTheParticlesMomentumToTheGas) {
-  // Without gravity, a cloud of particles moving sideways through still gas in a periodic
-  // box: drag slows them and the gas picks up what they lose.
-  Scene s = test::periodic_box(0.02, 0.02);
-  RandomPlacement rp;
-  rp.area_fraction = 0.05;
-  rp.mean_velocity = {1.0, 0.0};
-  s.particles.random = rp;
-  s.dt_s = 1e-4;
+// The momentum of the gas on its u faces and of the particles along x, in a periodic box
+// (no walls to take any): kg m/s.
+std::pair<double, double> momenta_x(const Simulation& sim) {
+  double particles = 0.0;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) particles += sim.particles().mass[i] * sim.particles().vx[i];
+  const GasSolver& gas = *sim.gas();
+  const double depth = sim.scene().particles.diameter_m;
+  double gas_momentum = 0.0;
+  for (int j = 0; j < gas.grid().ny; ++j)
+    for (int i = 0; i < gas.grid().nx; ++i)
+      gas_momentum += 0.5 * (gas.void_fraction()(i - 1, j) * gas.density()(i - 1, j) +
+                             gas.void_fraction()(i, j) * gas.density()(i, j)) *
+                      gas.u()(i, j) * gas.dx() * gas.dy() * depth;
+  return {particles, gas_momentum};
+}
+
+// A periodic box of 2 x 2 gas cells, each `columns` lattice columns by `rows` rows of a
+// triangular packing at the given area fraction, every cell holding the same particles in
+// the same places, all moving sideways at 1 m/s through still gas: gas and particles stay
+// uniform (no pressure gradient, no collision), so their slip obeys the two-phase
+// relaxation ds/dt = -k(s) (1/m + n/(eps rho)) s exactly, n the particles per unit volume of
+// the slab (MODEL.md 1), and the two momenta add up to a constant.
+Scene lattice_scene(double dt, double area_fraction, int columns, int rows) {
+  const double d = 5e-4, r = 0.5 * d;
+  const double a = r * std::sqrt(2.0 * std::numbers::pi / (std::sqrt(3.0) * area_fraction));  // spacing
+  const double row = a * std::sqrt(3.0) / 2.0;
+  const int cells = 2;
+  Scene s = test::periodic_box(cells * columns * a, cells * rows * row);
+  for (int j = 0; j < cells * rows; ++j)
+    for (int i = 0; i < cells * columns; ++i)
+      s.particles.list.push_back({(i + 0.5 * (j % 2) + 0.25) * a, (j + 0.5) * row, 1.0, 0.0, 0.0});
+  s.dt_s = dt;
   s.gas.enabled = true;
-  s.gas.cells_x = 4;
-  s.gas.cells_y = 4;
-  Simulation sim(s);
-  const double depth = s.particles.diameter_m;
-  auto momenta = [&] {
-    double particles = 0.0;
-    for (std::size_t i = 0; i < sim.particles().size(); ++i) particles += sim.particles().mass[i] * sim.particles().vx[i];
+  s.gas.cells_x = s.gas.cells_y = cells;
+  return s;
+}
+
+TEST(GasCoupling, TwoWayCouplingHandsTheParticlesMomentumToTheGasExactly) {
+  // Drag slows the particles and the gas picks up exactly what they lose, every step: the
+  // drag is implicit in both new velocities, with nothing left pending between steps.
+  Simulation sim(lattice_scene(1e-4, 0.05, 3, 4));
+  const auto [p0, g0] = momenta_x(sim);
+  for (int k = 0; k < 200; ++k) {
+    sim.step();
+    const auto [p, g] = momenta_x(sim);
+    // Round-off of sums over a hundred particles and a few faces, step after step.
+    ASSERT_NEAR(p + g, p0 + g0, 1e-12 * std::abs(p0)) << "step " << k;
+  }
+  const auto [p1, g1] = momenta_x(sim);
+  EXPECT_LT(p1, 0.99 * p0);  // the particles slowed down
+  EXPECT_GT(g1, 0.01 * p0);  // the gas sped up
+}
+
+TEST(GasCoupling, APackedCellRelaxesToTheCommonVelocityAtTheAnalyticRateWithoutOvershoot) {
+  for (const double dt : {5e-8, 1e-5, 1e-4, 1e-3}) {
+    SCOPED_TRACE(dt);
+    Simulation sim(lattice_scene(dt, 0.8, 10, 12));
+    const Scene& s = sim.scene();
     const GasSolver& gas = *sim.gas();
-    double gas_momentum = 0.0;
-    for (int j = 0; j < 4; ++j)
-      for (int i = 0; i < 4; ++i)
-        gas_momentum += 0.5 * (gas.void_fraction()(i - 1, j) * gas.density()(i - 1, j) +
-                               gas.void_fraction()(i, j) * gas.density()(i, j)) *
-                        gas.u()(i, j) * gas.dx() * gas.dy() * depth;
-    return std::pair{particles, gas_momentum};
-  };
-  const auto [p0, g0] = momenta();
-  for (int k = 0; k < 200; ++k) sim.step();
-  const auto [p1, g1] = momenta();
-  EXPECT_LT(p1, p0);                        // the particles slowed down
-  EXPECT_GT(g1, g0);                        // the gas sped up
-  // Collisions conserve momentum and the periodic gas loses none to walls: the total is kept
-  // up to the one-step lag of the explicit coupling (the last step's reaction is pending).
-  const double lag = std::abs(p1 - p0) / 200.0 * 2.0;
-  EXPECT_NEAR(p1 + g1, p0 + g0, lag + 1e-3 * std::abs(p1 - p0));
+    const double eps = gas.void_fraction()(0, 0);
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j)  // area fraction 0.8 in every cell
+        ASSERT_NEAR(gas.void_fraction()(i, j), void_fraction_3d(0.2, PorosityModel::hoomans3d), 1e-12);
+    const double d = s.particles.diameter_m, m = sim.particles().mass[0];
+    const GasState air{s.gas.properties.density(), s.gas.properties.viscosity_pa_s};
+    const double n = static_cast<double>(sim.particles().size()) / (s.domain.width * s.domain.height * d);
+    const double rho_eps = air.density_kg_m3 * eps;
+    auto rate = [&](double slip) {  // ds/dt / s
+      const double k = slip > 0.0 ? drag_per_slip(slip, eps, voidage_function(eps), d, air)
+                                  : stokes_drag_per_slip(eps, voidage_function(eps), d, air);
+      return k * (1.0 / m + n / rho_eps);
+    };
+    const double v0 = 1.0, common = n * m * v0 / (n * m + rho_eps);  // momentum shared
+    auto mean_slip = [&] {
+      double v = 0.0;
+      for (double vx : sim.particles().vx) v += vx;
+      v /= static_cast<double>(sim.particles().size());
+      double u = 0.0;
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) u += 0.25 * gas.u()(i, j);
+      return std::pair{v - u, u};
+    };
+    const auto [p0, g0] = momenta_x(sim);
+    // The analytic slip, ds/dt = -rate(s) s, by RK4 in steps far below 1 / rate.
+    double exact = v0;
+    const double h = 0.01 / rate(v0);
+    double t_exact = 0.0;
+    double slip = v0;
+    const double resolved = dt * rate(v0);  // the step over the relaxation time
+    const bool follows = resolved < 0.05;
+    // A resolved run for five relaxation times; an unresolved one until the slowest rate,
+    // Stokes's at zero slip, has brought the slip below 1e-7 of its start.
+    const int steps = follows ? static_cast<int>(std::ceil(5.0 / resolved))
+                              : static_cast<int>(std::ceil(16.0 / std::log1p(dt * rate(0.0))));
+    for (int k = 0; k < steps; ++k) {
+      sim.step();
+      while (t_exact < sim.time() - 1e-15) {
+        const double step = std::min(h, sim.time() - t_exact);
+        auto f = [&](double x) { return -rate(x) * x; };
+        const double k1 = f(exact), k2 = f(exact + 0.5 * step * k1), k3 = f(exact + 0.5 * step * k2),
+                     k4 = f(exact + step * k3);
+        exact += step / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+        t_exact += step;
+      }
+      const auto [now, gas_u] = mean_slip();
+      const auto [p, g] = momenta_x(sim);
+      ASSERT_NEAR(p + g, p0 + g0, 1e-12 * std::abs(p0)) << "step " << k;
+      // Never past the common velocity, never back: the slip keeps its sign and shrinks.
+      ASSERT_GE(now, -1e-12) << "overshoot at step " << k;
+      ASSERT_LE(now, slip + 1e-12) << "the slip grew at step " << k;
+      slip = now;
+      if (follows) {
+        // A resolved relaxation follows the analytic one to first order in dt: the
+        // implicit step's error is at most about half the step over the relaxation time.
+        ASSERT_NEAR(now, exact, 0.5 * resolved * v0) << "step " << k;
+      } else {
+        // An unresolved one is at least as far along as one implicit step per step at the
+        // slowest rate the drag can have, Stokes's at zero slip.
+        ASSERT_LE(now, v0 * std::pow(1.0 + dt * rate(0.0), -(k + 1)) + 1e-12) << "step " << k;
+      }
+    }
+    // At the end both move at the velocity the momentum they share gives them.
+    if (!follows) {
+      const auto [final_slip, gas_u] = mean_slip();
+      EXPECT_NEAR(final_slip, 0.0, 1e-6 * v0);
+      EXPECT_NEAR(gas_u, common, 1e-6 * v0);
+    }
+  }
 }
 
 TEST(GasCoupling, HydrostaticColumnReadsRhoGDeltaH) {
@@ -131,7 +226,10 @@ TEST(GasCoupling, HydrostaticColumnReadsRhoGDeltaH) {
 // velocity keeps 150 beads floating in a 0.02 x 0.3 m column. Once steady, the pressure drop
 // over the column minus that of the same gas without particles (head and wall friction)
 // equals the weight of the solids per unit slab area. The model's -eps grad p in Eq. 10,
-// with no pressure-gradient force in Eq. 1, makes it weight / eps: under 0.2 % here.
+// with no pressure-gradient force in Eq. 1, makes it weight / eps: under 0.2 % here. The
+// gas slips along the walls: with no-slip walls the beads within half a cell of a wall feel
+// the slower gas there (MODEL.md 6), sink and lean on the bottom, which then carries part
+// of their weight (9 % in this narrow column), and the balance is the gas's alone no more.
 Scene suspension(std::uint64_t count) {
   Scene s = test::walled_box(0.02, 0.3);
   s.domain.sides[static_cast<int>(Side::bottom)] = BoundaryKind::inflow;
@@ -148,6 +246,7 @@ Scene suspension(std::uint64_t count) {
   s.gas.inflow_velocity_m_s = 3.3;
   s.gas.cells_x = 4;
   s.gas.cells_y = 60;
+  s.gas.walls = GasBoundaryKind::free_slip;
   return s;
 }
 
