@@ -1,6 +1,6 @@
 # Thin executables over the libraries: `riser` (headless CLI) and, later, `riserlab` (GUI).
-add_executable(riser riser_main.cpp progress.cpp run_setup.cpp bench_command.cpp)
-target_link_libraries(riser PRIVATE riser_engine riser_options CLI11::CLI11 fmt::fmt)
+add_executable(riser riser_main.cpp progress.cpp run_setup.cpp bench_command.cpp summary_command.cpp)
+target_link_libraries(riser PRIVATE riser_engine riser_options CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 # `riser bench` reads the presets of this source tree.
 target_compile_definitions(riser PRIVATE RISER_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
 if(RISER_BUILD_RENDER)

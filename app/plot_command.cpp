@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -18,6 +19,7 @@
 #include "render/image_io.hpp"
 #include "render/osmesa_window.hpp"
 #include "render/riser_view.hpp"
+#include "engine/ensemble.hpp"
 #include "engine/run_recorder.hpp"
 #include "engine/scene_loader.hpp"
 #include "engine/snapshot.hpp"
@@ -40,27 +42,119 @@ std::string label_of(const fs::path& run) {
   return run.filename().string();
 }
 
-// One curve per run from a profile file with columns x_column, solids_fraction and
-// standard_error; x is multiplied by x_scale.
+// Curves of runs given the same label are one case run with several seeds: they become one
+// curve, the mean of theirs, with the error bars of engine/ensemble.hpp at each point (the
+// spread between the runs, or their own errors combined, whichever is larger). The runs of
+// an ensemble must share their x.
+std::vector<render::Curve> merge_ensembles(const std::vector<render::Curve>& curves) {
+  std::vector<render::Curve> out;
+  std::vector<std::vector<const render::Curve*>> groups;
+  for (const render::Curve& c : curves) {
+    auto it = std::find_if(out.begin(), out.end(), [&](const render::Curve& o) { return o.label == c.label; });
+    if (it == out.end()) {
+      out.push_back(c);
+      groups.push_back({&c});
+    } else {
+      groups[static_cast<std::size_t>(it - out.begin())].push_back(&c);
+    }
+  }
+  for (std::size_t g = 0; g < out.size(); ++g) {
+    if (groups[g].size() < 2) continue;
+    render::Curve& m = out[g];
+    for (const render::Curve* c : groups[g])
+      if (c->x != m.x) throw std::runtime_error("plot: the runs labelled '" + m.label + "' have different x (another grid or bins?)");
+    m.error.assign(m.x.size(), 0.0);
+    for (std::size_t i = 0; i < m.x.size(); ++i) {
+      std::vector<RunEstimate> values;
+      for (const render::Curve* c : groups[g]) values.push_back({c->y[i], c->error.empty() ? 0.0 : c->error[i]});
+      const EnsembleEstimate e = combine(values);
+      m.y[i] = e.mean;
+      m.error[i] = e.error();
+    }
+    m.label += fmt::format(" ({} runs)", groups[g].size());
+  }
+  return out;
+}
+
+// One curve per run from a profile file with columns x_column, y_column and error_column; x
+// is multiplied by x_scale.
 void add_profile_curves(const PlotOptions& o, const std::string& file, const std::string& x_column, double x_scale,
-                        render::ChartSpec& spec) {
+                        const std::string& y_column, const std::string& error_column, render::ChartSpec& spec) {
+  std::vector<render::Curve> curves;
   for (std::size_t k = 0; k < o.runs.size(); ++k) {
     const render::CsvTable t = render::read_csv(fs::path(o.runs[k]) / file);
     render::Curve c;
     c.label = k < o.labels.size() ? o.labels[k] : label_of(o.runs[k]);
     for (double x : t.column(x_column)) c.x.push_back(x_scale * x);
-    c.y = t.column("solids_fraction");
-    c.error = t.column("standard_error");
-    spec.curves.push_back(std::move(c));
+    c.y = t.column(y_column);
+    c.error = t.column(error_column);
+    curves.push_back(std::move(c));
   }
+  spec.curves = merge_ensembles(curves);
 }
+
+// The quantities of a particle profile (particle_profiles.hpp): its column, the error's
+// column and the axis title.
+struct ProfileQuantity {
+  const char* name;
+  const char* column;
+  const char* error;
+  const char* axis;
+};
+constexpr ProfileQuantity kProfileQuantities[] = {
+    {"solids_fraction", "solids_fraction", "solids_fraction_error", "solids volume fraction of the slab (particle centres)"},
+    {"number_density", "number_density_m2", "number_density_error", "particles per m^2 of the plane"},
+    {"flux_up", "flux_up_kg_m2_s", "flux_up_error", "upward solids flux (kg/m^2 s)"},
+    {"flux_down", "flux_down_kg_m2_s", "flux_down_error", "downward solids flux (kg/m^2 s)"},
+    {"mean_vy", "mean_vy_m_s", "mean_vy_error", "mean vertical velocity of the particles (m/s)"},
+};
 
 render::ChartSpec profile_chart(const PlotOptions& o) {
   render::ChartSpec spec;
-  spec.title = o.title.empty() ? fmt::format("Time-averaged solids fraction at y = {:g} m", o.height_m) : o.title;
   spec.x_label = "x (mm)";
-  spec.y_label = "solids volume fraction 1 - eps";
-  add_profile_curves(o, fmt::format("profile_{:.3f}m.csv", o.height_m), "x_m", 1e3, spec);
+  if (o.quantity == "cells") {
+    spec.title = o.title.empty() ? fmt::format("Time-averaged solids fraction at y = {:g} m", o.height_m) : o.title;
+    spec.y_label = "solids volume fraction 1 - eps";
+    add_profile_curves(o, fmt::format("profile_{:.3f}m.csv", o.height_m), "x_m", 1e3, "solids_fraction",
+                       "standard_error", spec);
+    return spec;
+  }
+  for (const ProfileQuantity& q : kProfileQuantities)
+    if (o.quantity == q.name) {
+      spec.title = o.title.empty() ? fmt::format("Time-averaged {} at y = {:g} m", q.axis, o.height_m) : o.title;
+      spec.y_label = q.axis;
+      spec.y_from_zero = o.quantity != "mean_vy";
+      add_profile_curves(o, fmt::format("particle_profile_{:.3f}m.csv", o.height_m), "x_m", 1e3, q.column, q.error,
+                         spec);
+      return spec;
+    }
+  throw std::runtime_error("plot profile: --quantity '" + o.quantity +
+                           "' is none of cells, solids_fraction, number_density, flux_up, flux_down, mean_vy");
+}
+
+// The wall-cluster velocities of each run (wall_cluster_velocities.csv) as a probability
+// density, so that runs of different lengths compare.
+render::ChartSpec histogram_chart(const PlotOptions& o) {
+  render::ChartSpec spec;
+  spec.title = o.title.empty() ? "Vertical velocity of the clusters touching a wall" : o.title;
+  spec.x_label = "vertical velocity (m/s; negative: falling)";
+  spec.y_label = "share of the wall-cluster samples per m/s";
+  std::vector<render::Curve> curves;
+  for (std::size_t k = 0; k < o.runs.size(); ++k) {
+    const render::CsvTable t = render::read_csv(fs::path(o.runs[k]) / "wall_cluster_velocities.csv");
+    const std::vector<double> low = t.column("velocity_low_m_s"), high = t.column("velocity_high_m_s"),
+                              count = t.column("count");
+    double total = 0.0;
+    for (double n : count) total += n;
+    render::Curve c;
+    c.label = k < o.labels.size() ? o.labels[k] : label_of(o.runs[k]);
+    for (std::size_t b = 0; b < count.size(); ++b) {
+      c.x.push_back(0.5 * (low[b] + high[b]));
+      c.y.push_back(total > 0.0 ? count[b] / (total * (high[b] - low[b])) : 0.0);
+    }
+    curves.push_back(std::move(c));
+  }
+  spec.curves = merge_ensembles(curves);
   return spec;
 }
 
@@ -69,7 +163,7 @@ render::ChartSpec axial_chart(const PlotOptions& o) {
   spec.title = o.title.empty() ? "Time-averaged axial solids profile" : o.title;
   spec.x_label = "height y (m)";
   spec.y_label = "solids volume fraction 1 - eps (row average)";
-  add_profile_curves(o, "axial_profile.csv", "y_m", 1.0, spec);
+  add_profile_curves(o, "axial_profile.csv", "y_m", 1.0, "solids_fraction", "standard_error", spec);
   return spec;
 }
 
@@ -219,19 +313,24 @@ int draw_snapshot(const PlotOptions& o, int w, int h) {
 
 CLI::App* add_plot_command(CLI::App& app, PlotOptions& o) {
   CLI::App* cmd = app.add_subcommand(
-      "plot", "Plot run outputs to PNG headless (lateral profile, time series, axial, snapshot, any CSV's columns)");
-  cmd->add_option("kind", o.kind, "profile | timeseries | axial | snapshot | table")
+      "plot", "Plot run outputs to PNG headless (lateral profile, time series, axial, wall-cluster histogram, snapshot, "
+              "any CSV's columns)");
+  cmd->add_option("kind", o.kind, "profile | timeseries | axial | histogram | snapshot | table")
       ->required()
-      ->check(CLI::IsMember({"profile", "timeseries", "axial", "snapshot", "table"}));
+      ->check(CLI::IsMember({"profile", "timeseries", "axial", "histogram", "snapshot", "table"}));
   cmd->add_option("runs", o.runs, "Output directories of runs (several go on one chart); for table, CSV files")
       ->required()
       ->check(CLI::ExistingPath);
   cmd->add_option("--label", o.labels,
-                  "Legend label of each run or file, in order (default: the run's title, the file's name)");
+                  "Legend label of each run or file, in order (default: the run's title, the file's name); "
+                  "profile, axial and histogram: runs with one label are seeds of one case, drawn as their mean");
   cmd->add_option("--out,-o", o.out, "PNG file to write")->required();
   cmd->add_option("--title", o.title, "Chart title");
   cmd->add_option("--size", o.size, "Image size WIDTHxHEIGHT (default 1000x650)");
   cmd->add_option("--height", o.height_m, "profile: the height of the profile in m (default 0.2)");
+  cmd->add_option("--quantity", o.quantity,
+                  "profile: cells (the gas cells' 1 - eps, default) or, from the particle centres, solids_fraction, "
+                  "number_density, flux_up, flux_down, mean_vy");
   cmd->add_option("--left", o.left,
                   "timeseries: column on the left axis (default solids_holdup_kg_m with a gas, "
                   "energy_above_floor_j without one under gravity, granular_temperature_m2_s2 otherwise)");
@@ -271,10 +370,11 @@ int run_plot(const PlotOptions& o) {
   render::ChartSpec spec;
   try {
     if (o.kind == "snapshot") return draw_snapshot(o, w, h);
-    spec = o.kind == "profile" ? profile_chart(o)
-           : o.kind == "axial" ? axial_chart(o)
-           : table             ? table_chart(o)
-                               : timeseries_chart(o);
+    spec = o.kind == "profile"     ? profile_chart(o)
+           : o.kind == "axial"     ? axial_chart(o)
+           : o.kind == "histogram" ? histogram_chart(o)
+           : table                 ? table_chart(o)
+                                   : timeseries_chart(o);
   } catch (const SceneError& e) {
     for (const auto& p : e.problems()) fmt::print(stderr, "riser: error: {}\n", p);
     return 2;

@@ -2,7 +2,9 @@
 // `riser plot`: the paper's figures from run outputs, as PNG through OSMesa (issue 5).
 //   riser plot profile RUN... [--height 0.2] --out FILE.png      lateral solids profiles
 //   riser plot timeseries RUN... [--left COL] [--right COL] --out FILE.png
+//   riser plot profile RUN... --quantity flux_down --out FILE.png  a profile from the particle centres
 //   riser plot axial RUN... --out FILE.png                        axial solids profiles
+//   riser plot histogram RUN... --out FILE.png                    wall-cluster velocities
 //   riser plot snapshot RUN [--index N] --out FILE.png           a particle snapshot (Fig. 1)
 //   riser plot table FILE.csv... --x COL --y COL... --out FILE.png  columns of any numeric CSV
 #include <string>
@@ -23,6 +25,7 @@ struct PlotOptions {
   std::string title;
   std::string size = "1000x650";
   double height_m = 0.2;
+  std::string quantity = "cells";  // profile: the gas cells' 1 - eps, or a particle profile's column
   // Empty: chosen by the first run (timeseries_chart): a riser's hold-up and pressure drop,
   // a granular gas's temperature and count dispersion.
   std::string left, right;

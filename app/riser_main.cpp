@@ -23,6 +23,7 @@
 #ifdef RISER_WITH_RENDER
 #include "app/paraview_output.hpp"
 #include "app/plot_command.hpp"
+#include "app/summary_command.hpp"
 #include "app/render_command.hpp"
 #endif
 #include "engine/atomic_file.hpp"
@@ -219,6 +220,8 @@ int main(int argc, char** argv) {
   riser::app::PlotOptions plot_opts;
   CLI::App* plot_cmd = riser::app::add_plot_command(app, plot_opts);
 #endif
+  riser::app::SummaryOptions summary_opts;
+  CLI::App* summary_cmd = riser::app::add_summary_command(app, summary_opts);
   riser::app::BenchOptions bench_opts;
   CLI::App* bench_cmd = riser::app::add_bench_command(app, bench_opts);
 
@@ -248,6 +251,7 @@ int main(int argc, char** argv) {
     if (*plot_cmd) return riser::app::run_plot(plot_opts);
 #endif
     if (*bench_cmd) return riser::app::run_bench(bench_opts);
+    if (*summary_cmd) return riser::app::run_summary(summary_opts);
     if (*check_cmd) return check(opts);
   } catch (const riser::SceneError& e) {
     for (const auto& p : e.problems()) fmt::print(stderr, "riser: error: {}\n", p);

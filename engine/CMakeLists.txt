@@ -20,6 +20,7 @@ add_library(riser_engine STATIC
   placement.cpp
   pressure_correction.cpp
   split_band_solver.cpp
+  particle_profiles.cpp
   run_recorder.cpp
   scene_loader.cpp
   simulation.cpp

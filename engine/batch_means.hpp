@@ -58,6 +58,10 @@ class BatchMeans {
     return e;
   }
 
+  // The batch means themselves (batches x width), for quantities derived per batch, such
+  // as a ratio of two summed quantities.
+  std::vector<std::vector<double>> batch_values(std::size_t wanted) const { return batch_means(wanted); }
+
   void save(ByteWriter& w) const {
     w.put<std::uint64_t>(width_);
     w.put<std::uint64_t>(per_unit_);

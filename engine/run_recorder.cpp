@@ -109,6 +109,8 @@ std::string timeseries_column_label(const std::string& column) {
       {"gas_solver_residual", "gas solver residual"},
       {"mass_flux_out_kg_m2_s", "solids flux out (kg/m^2 s)"},
       {"clusters", "clusters in the riser"},
+      {"wall_share", "share of the particles within two diameters of a wall"},
+      {"wall_vy_m_s", "mean vertical velocity of the wall layer (m/s)"},
   };
   for (const auto& [name, label] : kLabels)
     if (column == name) return label;
@@ -156,6 +158,16 @@ constexpr int kAxialBands = 10;  // axial solids profile columns in timeseries.c
 // Profile samples are summed in units this long (BatchMeans); at the default sampling
 // interval of 1 ms a unit is 10 ms, far shorter than a batch of a 10 s window.
 constexpr std::size_t kSamplesPerUnit = 10;
+// The wall layer of timeseries.csv: particles whose centre is within two diameters of a
+// side wall, where the gas they feel falls to zero (MODEL.md 6).
+constexpr double kWallReachDiameters = 2.0;
+// What riser_means_ averages, as summary.json names it.
+constexpr std::array<const char*, 4> kRiserMeans = {"solids_holdup_kg_m", "pressure_drop_pa", "wall_share",
+                                                    "wall_vy_m_s"};
+// The wall strips and the core of summary.json's wall/core readings: a sixteenth of the
+// width at each wall (the paper's riser: 5 mm, one default gas cell) and the middle quarter
+// (0.03-0.05 m).
+constexpr double kWallStripShare = 1.0 / 16.0, kCoreLow = 0.375, kCoreHigh = 0.625;
 }
 
 void RunRecorder::create_dir() const {
@@ -191,6 +203,10 @@ RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim, ByteR
   for (const BatchMeans& b : axial_)
     if (!sim.gas() || b.width() != static_cast<std::size_t>(sim.gas()->grid().ny))
       r.fail("the axial profile", "another grid height");
+  for (std::uint64_t k = 0; k < n_profiles; ++k) particle_profiles_.push_back(ParticleProfile::restore(r));
+  for (std::uint64_t k = 0; k < n_axial; ++k) riser_means_.push_back(BatchMeans::restore(r));
+  for (const BatchMeans& b : riser_means_)
+    if (b.width() != kRiserMeans.size()) r.fail("the riser's window averages", "another width");
   removed_at_last_row_ = r.get<std::uint64_t>("the removal count at the last row");
   time_at_last_row_ = r.get<double>("the time of the last row");
   last_row_step_ = r.get<std::uint64_t>("the step of the last row");
@@ -209,6 +225,8 @@ void RunRecorder::save(ByteWriter& w) const {
   for (const BatchMeans& b : profiles_) b.save(w);
   w.put<std::uint64_t>(axial_.size());
   for (const BatchMeans& b : axial_) b.save(w);
+  for (const ParticleProfile& p : particle_profiles_) p.save(w);
+  for (const BatchMeans& b : riser_means_) b.save(w);
   w.put(removed_at_last_row_);
   w.put(time_at_last_row_);
   w.put(last_row_step_);
@@ -236,7 +254,7 @@ RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir
   // plots them.
   if (falls(sim)) timeseries_ += ",height_m,energy_above_floor_j";
   if (sim.gas() && s.statistics.enabled) {
-    timeseries_ += ",clusters";
+    timeseries_ += ",clusters,wall_share,wall_vy_m_s";
     for (int b = 0; b < kAxialBands; ++b) timeseries_ += fmt::format(",solids_fraction_band{}", b);
   }
   timeseries_ += "\n";
@@ -252,6 +270,10 @@ RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir
     for (std::size_t k = 0; k < s.statistics.profile_heights_m.size(); ++k)
       profiles_.emplace_back(static_cast<std::size_t>(sim.gas()->grid().nx), kSamplesPerUnit);
     axial_.emplace_back(static_cast<std::size_t>(sim.gas()->grid().ny), kSamplesPerUnit);
+    for (double h : s.statistics.profile_heights_m)
+      particle_profiles_.emplace_back(h, s.statistics.band_height_m, s.domain.width, s.statistics.bin_width_m,
+                                      s.particles.diameter_m, kSamplesPerUnit);
+    riser_means_.emplace_back(kRiserMeans.size(), kSamplesPerUnit);
   }
 }
 
@@ -267,6 +289,13 @@ void RunRecorder::sample_profiles(const Simulation& sim) {
   const auto& heights = sim.scene().statistics.profile_heights_m;
   for (std::size_t k = 0; k < profiles_.size(); ++k) profiles_[k].add(lateral_profile(*sim.gas(), heights[k]));
   for (BatchMeans& a : axial_) a.add(axial_profile(*sim.gas()));
+  for (ParticleProfile& p : particle_profiles_) p.sample(sim.particles());
+  for (BatchMeans& m : riser_means_) {
+    const RiserReading r = read_riser(sim);
+    const WallLayer wall =
+        wall_layer(sim.particles(), sim.scene().domain.width, kWallReachDiameters * sim.scene().particles.diameter_m);
+    m.add({r.solids_holdup_kg_m, r.section.pressure_drop_pa, wall.share, wall.mean_vy_m_s});
+  }
   if (wall_velocity_counts_.empty())
     wall_velocity_counts_.assign(static_cast<std::size_t>(-2.0 * kVelocityMin / kVelocityBin), 0.0);
   for (const Cluster& c : clusters_now(sim)) {
@@ -301,6 +330,9 @@ void RunRecorder::write_profiles(const Simulation& sim) const {
       out += fmt::format("{},{},{}\n", (i + 0.5) * gas.dx(), mean[i], err[i]);
     write_file_atomically(dir_ / fmt::format("profile_{:.3f}m.csv", st.profile_heights_m[k]), out);
   }
+  for (const ParticleProfile& p : particle_profiles_)
+    write_file_atomically(dir_ / fmt::format("particle_profile_{:.3f}m.csv", p.height()),
+                          p.csv(static_cast<std::size_t>(st.batches), averaging_start_s(sim)));
 }
 
 void RunRecorder::write_gas_fields(const Simulation& sim) {
@@ -346,6 +378,8 @@ void RunRecorder::record_row(const Simulation& sim) {
     timeseries_ += fmt::format(",{}", flux);
     if (s.statistics.enabled) {
       timeseries_ += fmt::format(",{}", clusters_now(sim).size());
+      const WallLayer wall = wall_layer(sim.particles(), s.domain.width, kWallReachDiameters * s.particles.diameter_m);
+      timeseries_ += fmt::format(",{},{}", wall.share, wall.mean_vy_m_s);
       const std::vector<double> axial = axial_profile(*gas);
       const int ny = gas->grid().ny;
       for (int b = 0; b < kAxialBands; ++b) {
@@ -416,6 +450,31 @@ void RunRecorder::finish(const Simulation& sim, double wall_time_s) {
   j["momentum"] = {em.momentum.x, em.momentum.y};
   j["granular_temperature_m2_s2"] = em.temperature_m2_s2;
   j["neighbour_cell_m"] = {sim.driver().grid().cell_width(), sim.driver().grid().cell_height()};
+  if (!riser_means_.empty()) {
+    // The window's averages with batch-mean errors (MODEL.md 8): the riser's readings, and
+    // at each profile height the wall strips against the core from the particle centres.
+    const auto nb = static_cast<std::size_t>(s.statistics.batches);
+    nlohmann::ordered_json window;
+    window["from_s"] = averaging_start_s(sim);
+    window["batches"] = riser_means_.front().batches(nb);
+    const auto mean = riser_means_.front().mean(nb), error = riser_means_.front().standard_error(nb);
+    for (std::size_t k = 0; k < kRiserMeans.size(); ++k) window[kRiserMeans[k]] = {{"mean", mean[k]}, {"error", error[k]}};
+    nlohmann::ordered_json heights = nlohmann::ordered_json::array();
+    const double w = s.domain.width;
+    for (const ParticleProfile& profile : particle_profiles_) {
+      const ParticleProfile::WallCore wc = profile.wall_core(nb, kWallStripShare * w, kCoreLow * w, kCoreHigh * w);
+      auto est = [](const ParticleProfile::Estimate& e) { return nlohmann::ordered_json{{"mean", e.mean}, {"error", e.error}}; };
+      heights.push_back({{"height_m", profile.height()},
+                         {"wall_core_ratio", est(wc.wall_core_ratio)},
+                         {"wall_vy_m_s", est(wc.wall_vy)},
+                         {"core_vy_m_s", est(wc.core_vy)},
+                         {"wall_down_share", est(wc.wall_down_share)}});
+    }
+    window["profiles"] = heights;
+    window["wall_strip_m"] = kWallStripShare * w;
+    window["core_m"] = {kCoreLow * w, kCoreHigh * w};
+    j["window"] = window;
+  }
   if (const GasSolver* gas = sim.gas()) {
     j["gas"] = {{"cells", {gas->grid().nx, gas->grid().ny}},
                 {"mass_per_depth_kg_m", gas->mass_per_depth()},
@@ -426,7 +485,8 @@ void RunRecorder::finish(const Simulation& sim, double wall_time_s) {
                 {"pressure_solves", gas->pressure_correction().solves()},
                 {"pressure_factorisations", gas->pressure_correction().factorisations()},
                 {"pressure_triangular_solves", gas->pressure_correction().preconditioner_solves()},
-                // dt / tau of the explicit drag update at its largest; unstable above 2.
+                // dt / tau of a particle's drag relaxation at its largest (the implicit
+                // update is stable at any value).
                 {"max_drag_dt_over_tau", sim.max_drag_stiffness()}};
   } else {
     const CountDispersion d = count_dispersion(sim.particles(), sim.scene());

@@ -9,6 +9,7 @@
 
 #include "engine/batch_means.hpp"
 #include "engine/clusters.hpp"
+#include "engine/particle_profiles.hpp"
 #include "engine/simulation.hpp"
 
 namespace riser {
@@ -49,6 +50,10 @@ class RunRecorder {
   // Lateral profiles (MODEL.md 8): one accumulator per height, sampled from sample_from_.
   std::vector<BatchMeans> profiles_;
   std::vector<BatchMeans> axial_;  // the row-averaged solids fraction, one accumulator
+  std::vector<ParticleProfile> particle_profiles_;  // from the particle centres, one per height
+  // The riser's readings over the averaging window, sampled with the profiles: hold-up,
+  // pressure drop, wall-layer share and its vertical velocity (kRiserMeans).
+  std::vector<BatchMeans> riser_means_;
   std::uint64_t removed_at_last_row_ = 0;
   double time_at_last_row_ = 0.0;
   std::uint64_t sample_every_steps_ = 0, sample_from_step_ = 0;

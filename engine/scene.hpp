@@ -105,6 +105,10 @@ struct StatisticsSpec {
   double interval_s = 1e-3;                    // between samples
   int batches = 10;                            // for the error bars
   double cluster_threshold = 0.02;             // solids fraction of a cluster cell (clusters.hpp)
+  // The particle-centre profiles at the same heights (particle_profiles.hpp): bins across
+  // the riser and the height of the band around each height.
+  double bin_width_m = 5e-4;
+  double band_height_m = 0.02;
 };
 
 struct Scene {

@@ -704,6 +704,8 @@ Scene build_scene(toml::table& root, const std::string& source_name,
     st.interval_s = *r.real("interval", st.interval_s, kPositive);
     st.batches = static_cast<int>(*r.integer("batches", st.batches, 2));
     st.cluster_threshold = *r.real("cluster_threshold", st.cluster_threshold, Range{0.0, 1.0, true, true});
+    st.bin_width_m = *r.real("bin_width", st.bin_width_m, kPositive);
+    st.band_height_m = *r.real("band_height", st.band_height_m, kPositive);
     r.finish();
   }
   top.finish();

@@ -21,6 +21,7 @@ add_executable(engine_tests
   test_pressure_correction.cpp
   test_haff.cpp
   test_particle_forces.cpp
+  test_particle_profiles.cpp
   test_scene_loader.cpp
   test_snapshot.cpp
   test_stability.cpp
