@@ -284,8 +284,9 @@ void Simulation::apply_gas_forces() {
   // before the gas step, each particle's drag per unit slip k is taken at its present slip,
   // the lift forces move it explicitly to v~ = v + dt F_lift / m (gravity has already), and
   // its drag is deposited on the gas as b - beta u^{n+1}; update_drag then gives it
-  // v' = (v~ + c u') / (1 + c), c = dt k / m, from the new gas u'. The impulse it takes,
-  // dt beta (u' - v~) with beta = k / (1 + c), is then exactly what the gas loses.
+  // v' = (v~ + c u') / (1 + c), c = dt k / m, from the new gas u' (backward Euler for both
+  // phases). The impulse it takes, dt beta (u' - v~) with beta = k / (1 + c), is then
+  // exactly what the gas loses.
   GasSolver& gas = *gas_;
   gas.impose_velocity_boundaries();
   const GasState state{scene_.gas.properties.density(), scene_.gas.properties.viscosity_pa_s};
@@ -300,7 +301,7 @@ void Simulation::apply_gas_forces() {
   const double* gas_v = gas.v().values().data();
   const bool reaction = scene_.forces.two_way;
   const bool lift = forces.shear_lift || forces.magnus_lift;
-  drag_rate_.resize(particles_.size());
+  drag_weight_.resize(particles_.size());
   if (forces.drag) {
     // Eq. 2's voidage function of every gas cell, once per step, rows shared among the
     // threads: particles met in slot order change cells too often for a cache of one.
@@ -320,7 +321,7 @@ void Simulation::apply_gas_forces() {
                                                                     std::size_t end) {
     PartDeposits& dep = deposits_[part];
     double stiffest = 0.0;  // the largest dt / tau of the part's particles
-    if (reaction) dep.clear_for(gas, forces.drag, lift);
+    if (reaction) dep.prepare_for(gas, forces.drag, lift);
     double* beta_u = dep.beta_u.values().data();
     double* beta_v = dep.beta_v.values().data();
     double* drag_u = dep.drag_u.values().data();
@@ -388,15 +389,19 @@ void Simulation::apply_gas_forces() {
         const Vec2 target{particles_.vx[i] + dt_over_m * f_lift.x, particles_.vy[i] + dt_over_m * f_lift.y};
         particles_.vx[i] = target.x;
         particles_.vy[i] = target.y;
-        double c = 0.0;
+        double new_gas_weight = 0.0;
         if (forces.drag) {
           // Eq. 2's force per unit slip; at zero slip its limit, Stokes' law with the voidage.
           const double k_slip = s.speed > 0.0 ? drag_per_slip_given(drag_coefficient[k], s.speed, s.voidage, d, state)
                                               : stokes_drag_per_slip(e, s.voidage, d, state);
-          c = dt * k_slip * inv_m;  // dt / tau of the particle's own relaxation
+          const double c = dt * k_slip * inv_m;  // dt / tau of the particle's own relaxation
           stiffest = std::max(stiffest, c);
+          const double keep = 1.0 / (1.0 + c);
+          // v' = v~ + w (u' - v~), w = c / (1 + c): the particle takes m w (u' - v~), which is
+          // dt beta (u' - v~) with beta = k / (1 + c), what the gas is given below.
+          new_gas_weight = c * keep;
           if (reaction) {
-            const double per_volume = k_slip / (1.0 + c) / (cell_area * d);
+            const double per_volume = k_slip * keep / (cell_area * d);
             if (lattices.u.solved(s.u_cell)) {
               deposit_drag_solved(beta_u, drag_u, s.u_nodes, per_volume, target.x);
             } else {
@@ -409,7 +414,7 @@ void Simulation::apply_gas_forces() {
             }
           }
         }
-        drag_rate_[i] = c;
+        drag_weight_[i] = new_gas_weight;
         if (reaction && lift) {
           const double per_volume = 1.0 / (cell_area * d);
           subtract_folded(force_u, s.u_nodes, lattices.u.deposit(s.u_cell), f_lift.x * per_volume);
@@ -425,35 +430,44 @@ void Simulation::apply_gas_forces() {
   if (!particles_.empty()) driver_.invalidate();
 }
 
-void Simulation::PartDeposits::clear_for(const GasSolver& gas, bool drag, bool lift) {
+void Simulation::PartDeposits::prepare_for(const GasSolver& gas, bool drag, bool lift) {
+  // Sized once (zeros); return_gas_sources leaves them zero after adding them up.
   for (auto [field, like, used] : {std::tuple{&beta_u, &gas.u(), drag}, std::tuple{&beta_v, &gas.v(), drag},
                                    std::tuple{&drag_u, &gas.u(), drag}, std::tuple{&drag_v, &gas.v(), drag},
                                    std::tuple{&force_u, &gas.u(), lift}, std::tuple{&force_v, &gas.v(), lift}}) {
     if (!used) {
       *field = Field2D();
-      continue;
+    } else if (field->nx() != like->nx() || field->ny() != like->ny()) {
+      *field = Field2D(like->nx(), like->ny());
     }
-    if (field->nx() != like->nx() || field->ny() != like->ny()) *field = Field2D(like->nx(), like->ny());
-    field->fill(0.0);
   }
 }
 
 void Simulation::return_gas_sources() {
   // MODEL.md 6: each particle's drag and lift on the gas nodes, summed by gas_forces per part
   // of the slots in slot order; the parts are added here in part order (the same sums on
-  // any number of threads). A field no part used is zero.
+  // any number of threads), and left zero for the next step in the same pass. A field no
+  // part used is zero.
   GasSolver& gas = *gas_;
   auto add_parts = [&](Field2D& into, Field2D PartDeposits::*member) {
     std::vector<double>& out = into.values();
-    const std::vector<double>& first = (deposits_[0].*member).values();
-    if (first.size() != out.size()) {
-      std::fill(out.begin(), out.end(), 0.0);
-      return;
+    std::array<double*, kFixedSumParts> parts;
+    for (std::size_t p = 0; p < kFixedSumParts; ++p) {
+      std::vector<double>& v = (deposits_[p].*member).values();
+      if (v.size() != out.size()) {
+        std::fill(out.begin(), out.end(), 0.0);
+        return;
+      }
+      parts[p] = v.data();
     }
-    out = first;
-    for (std::size_t p = 1; p < kFixedSumParts; ++p) {
-      const std::vector<double>& more = (deposits_[p].*member).values();
-      for (std::size_t k = 0; k < out.size(); ++k) out[k] += more[k];
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      double sum = parts[0][k];
+      parts[0][k] = 0.0;
+      for (std::size_t p = 1; p < kFixedSumParts; ++p) {
+        sum += parts[p][k];
+        parts[p][k] = 0.0;
+      }
+      out[k] = sum;
     }
   };
   add_parts(gas.drag_coefficient_x(), &PartDeposits::beta_u);
@@ -465,8 +479,9 @@ void Simulation::return_gas_sources() {
 }
 
 void Simulation::update_drag() {
-  // The particles' side of the implicit drag (apply_gas_forces): v' = (v~ + c u') / (1 + c)
-  // with u' the new gas velocity at the particle, interpolated as the deposit was.
+  // The particles' side of the implicit drag (apply_gas_forces): v' = v~ + w (u' - v~),
+  // w = c / (1 + c), with u' the new gas velocity at the particle, interpolated as the
+  // deposit was.
   const GasSolver& gas = *gas_;
   const GasNodeLattices lattices(gas.grid(), scene_.forces.wall_interpolation);
   const double* gas_u = gas.u().values().data();
@@ -476,10 +491,9 @@ void Simulation::update_drag() {
       const double x = particles_.x[i], y = particles_.y[i];
       const double ux = interpolate(gas_u, lattices.u.stencil(lattices.u.cell(x, y)));
       const double uy = interpolate(gas_v, lattices.v.stencil(lattices.v.cell(x, y)));
-      const double c = drag_rate_[i];
-      const double keep = 1.0 / (1.0 + c);
-      particles_.vx[i] = (particles_.vx[i] + c * ux) * keep;
-      particles_.vy[i] = (particles_.vy[i] + c * uy) * keep;
+      const double w = drag_weight_[i];
+      particles_.vx[i] += w * (ux - particles_.vx[i]);
+      particles_.vy[i] += w * (uy - particles_.vy[i]);
     }
   });
   if (!particles_.empty()) driver_.invalidate();

@@ -132,11 +132,12 @@ class Simulation {
   struct PartDeposits {
     Field2D beta_u, beta_v, drag_u, drag_v;  // the implicit drag: coefficient and source
     Field2D force_u, force_v;                // the lift forces' reaction
-    void clear_for(const GasSolver& gas, bool drag, bool lift);
+    void prepare_for(const GasSolver& gas, bool drag, bool lift);
   };
   std::array<PartDeposits, kFixedSumParts> deposits_;
-  // Per particle slot, from gas_forces to drag_update: c = dt k / m of its drag this step.
-  std::vector<double> drag_rate_;
+  // Per particle slot, from gas_forces to drag_update: the weight w = c / (1 + c) of the new
+  // gas in its new velocity, c = dt k / m of its drag this step.
+  std::vector<double> drag_weight_;
   // Per part of the force loop: its stiffest particle's dt / tau of the drag.
   std::array<double, kFixedSumParts> stiffest_{};
   std::vector<double> voidage_;                    // per gas cell: eps^-2.7, row by row

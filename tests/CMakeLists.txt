@@ -60,6 +60,7 @@ endif()
 # The long physics validations: `make test-long` (ctest -L long); `make test` leaves them out.
 add_executable(long_validations long_validations.cpp)
 target_link_libraries(long_validations PRIVATE riser_engine riser_options GTest::gtest_main)
+target_compile_definitions(long_validations PRIVATE RISER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(long_validations DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 1200)
 
 # The render library through OSMesa, with DISPLAY unset: it must not need an X server.

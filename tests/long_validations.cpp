@@ -4,13 +4,26 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "engine/diagnostics.hpp"
 #include "engine/simulation.hpp"
+#include "bed_balance.hpp"
+#include "engine/scene_loader.hpp"
 #include "scene_builders.hpp"
 
 namespace riser {
 namespace {
+
+TEST(Long, ABedBelowMinimumFluidizationRestsFor2sAndThePressureCarriesItsDrag) {
+  // The fast suite's resting bed (tests/test_gas_coupling.cpp) for the 2 s of issue 35.
+  Simulation sim(load_scene(std::string(RISER_TEST_DATA_DIR) + "/fluidized-bed.toml",
+                            {"gas.inflow_velocity=0.05", "particles.random.region=[0.0, 0.0, 0.01, 0.005]"}));
+  while (sim.time() < 2.0) ASSERT_NO_THROW(sim.step()) << "t = " << sim.time();
+  const test::BedBalance b = test::bed_balance(sim);
+  EXPECT_NEAR(b.pressure_carries_pa / b.drag_pa, 1.0, 0.03);
+  EXPECT_LT(b.drag_pa, 0.5 * b.weight_pa);
+}
 
 TEST(Long, HaffsLawWith20000Disks) {
   // Sampling noise ~ 1/sqrt(N) = 0.7 %: the 5 % band of MODEL.md 9 is then a sharp test.

@@ -9,6 +9,10 @@
 #include "engine/particle_forces.hpp"
 #include "engine/run_recorder.hpp"
 #include "engine/simulation.hpp"
+#include <fmt/format.h>
+
+#include "bed_balance.hpp"
+#include "engine/scene_loader.hpp"
 #include "scene_builders.hpp"
 
 namespace riser {
@@ -202,6 +206,48 @@ TEST(GasCoupling, APackedCellRelaxesToTheCommonVelocityAtTheAnalyticRateWithoutO
       EXPECT_NEAR(gas_u, common, 1e-6 * v0);
     }
   }
+}
+
+// tests/data/fluidized-bed.toml: a bed placed at area fraction 0.6 (0.8 once settled, eps
+// 0.4), 2 cm deep, in a 1 cm wide column of free-slip walls. At 1 m/s, above minimum
+// fluidization (about 0.2 m/s with Eq. 2 at eps 0.4), the bed lifts and bubbles and the
+// gas carries all its weight; at 0.05 m/s it rests on the distributor, which carries the
+// part of the weight the drag does not. A resting bed is the hard-sphere engine's costly
+// state (docs/stability.md, "Resting beds"): it rests 5 mm (ten layers) deep.
+Scene fluidized_bed(double superficial_m_s, double depth_m = 0.02) {
+  return load_scene(std::string(RISER_TEST_DATA_DIR) + "/fluidized-bed.toml",
+                    {fmt::format("gas.inflow_velocity={}", superficial_m_s),
+                     fmt::format("particles.random.region=[0.0, 0.0, 0.01, {}]", depth_m)});
+}
+
+TEST(GasCoupling, AFluidizedBedIsCarriedByTheGasWithoutADiagnosticStop) {
+  Simulation sim(fluidized_bed(1.0));
+  double carried = 0.0, weight = 0.0;
+  int samples = 0;
+  while (sim.time() < 2.0) {
+    ASSERT_NO_THROW(sim.step()) << "t = " << sim.time();
+    if (sim.time() > 0.5 && sim.steps() % 20 == 0) {
+      const test::BedBalance b = test::bed_balance(sim);
+      carried += b.pressure_carries_pa;
+      weight += b.weight_pa;
+      ++samples;
+    }
+  }
+  ASSERT_EQ(sim.particles_removed(), 0u);  // the bed stayed in the column
+  // Averaged over 1.5 s of bubbling: the gas carries the bed's weight.
+  EXPECT_NEAR(carried / weight, 1.0, 0.03);
+}
+
+TEST(GasCoupling, ABedBelowMinimumFluidizationRestsAndThePressureCarriesItsDrag) {
+  Simulation sim(fluidized_bed(0.05, 0.005));
+  while (sim.time() < 0.3) ASSERT_NO_THROW(sim.step()) << "t = " << sim.time();
+  const test::BedBalance b = test::bed_balance(sim);
+  // The pressure field carries exactly the drag the particles feel (to the first order in
+  // dt of the implicit step: dt k / m is about 1 % in the bed), a fraction of the weight:
+  // 3 % here, where the bed fills three quarters of its row of 5 mm cells (eps 0.6 there).
+  EXPECT_NEAR(b.pressure_carries_pa / b.drag_pa, 1.0, 0.03);
+  EXPECT_GT(b.drag_pa, 0.01 * b.weight_pa);
+  EXPECT_LT(b.drag_pa, 0.5 * b.weight_pa);
 }
 
 TEST(GasCoupling, HydrostaticColumnReadsRhoGDeltaH) {
