@@ -104,7 +104,8 @@ endif()
 # `make test-stress` runs it 20 times longer and writes the table in docs/stability.md.
 add_executable(stress_tests stress_suite.cpp)
 target_link_libraries(stress_tests PRIVATE riser_engine riser_options GTest::gtest_main)
-target_compile_definitions(stress_tests PRIVATE RISER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+target_compile_definitions(stress_tests PRIVATE RISER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+                                               RISER_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
 gtest_discover_tests(stress_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS stress TIMEOUT 1800)
 
 # The benchmark scripts' arithmetic, against a stand-in benchmark with known counters.

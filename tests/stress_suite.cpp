@@ -15,7 +15,6 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include <fmt/format.h>
@@ -38,31 +37,36 @@ int step_multiplier() {
 }
 
 // Deepest pair overlap through a grid of cells one diameter wide (all pairs would take
-// hours at 1e5 particles); walls and periodic images as in measure_overlap.
+// hours at 1e5 particles), the particles sorted by cell; walls and periodic images as in
+// measure_overlap.
 double deepest_pair_overlap(const ParticleArrays& p, const Domain& d) {
   double rmax = 0.0;
   for (double r : p.radius) rmax = std::max(rmax, r);
   if (p.size() < 2000 || rmax == 0.0) return measure_overlap(p, d).max_depth_m;
   const double h = 2.0 * rmax;
   const int nx = std::max(1, static_cast<int>(d.width / h)), ny = std::max(1, static_cast<int>(d.height / h));
-  std::unordered_map<long long, std::vector<std::size_t>> cells;
-  auto key = [&](int i, int j) { return static_cast<long long>(j) * (nx + 2) + i; };
-  auto cell_of = [&](double x, double y) {
-    return std::pair{std::clamp(static_cast<int>(x / d.width * nx), 0, nx - 1),
-                     std::clamp(static_cast<int>(y / d.height * ny), 0, ny - 1)};
+  auto cell_of = [&](std::size_t k) {
+    const int i = std::clamp(static_cast<int>(p.x[k] / d.width * nx), 0, nx - 1);
+    const int j = std::clamp(static_cast<int>(p.y[k] / d.height * ny), 0, ny - 1);
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i);
   };
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    auto [i, j] = cell_of(p.x[k], p.y[k]);
-    cells[key(i, j)].push_back(k);
-  }
+  const std::size_t cells = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+  std::vector<std::size_t> start(cells + 1, 0), order(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) ++start[cell_of(k) + 1];
+  for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t k = 0; k < p.size(); ++k) order[fill[cell_of(k)]++] = k;
   double worst = 0.0;
   for (std::size_t a = 0; a < p.size(); ++a) {
-    auto [i, j] = cell_of(p.x[a], p.y[a]);
-    for (int di = -1; di <= 1; ++di)
-      for (int dj = -1; dj <= 1; ++dj) {
-        auto it = cells.find(key(i + di, j + dj));
-        if (it == cells.end()) continue;
-        for (std::size_t b : it->second) {
+    const std::size_t c = cell_of(a);
+    const int i = static_cast<int>(c % static_cast<std::size_t>(nx)), j = static_cast<int>(c / static_cast<std::size_t>(nx));
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di) {
+        const int ni = i + di, nj = j + dj;
+        if (ni < 0 || nj < 0 || ni >= nx || nj >= ny) continue;
+        const std::size_t n = static_cast<std::size_t>(nj) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(ni);
+        for (std::size_t q = start[n]; q < start[n + 1]; ++q) {
+          const std::size_t b = order[q];
           if (b <= a) continue;
           const double dist = std::hypot(p.x[a] - p.x[b], p.y[a] - p.y[b]);
           worst = std::max(worst, p.radius[a] + p.radius[b] - dist);
@@ -253,6 +257,42 @@ TEST(StressStates, PackedInletFedFarAboveCapacity) {
   EXPECT_GT(r.particles, 300u);
 }
 
+// The paper's riser fed at two, four and eight times its solids flux, for the three
+// collision settings of its Table 3 (issue 35): such risers make dense clusters, falling
+// along the walls with non-ideal collisions, which the gas-particle coupling must hold.
+// Each starts filled at the uniform-flow solids fraction of its flux (MODEL.md 9:
+// G / (rho_p v_s), v_s = 1.42 m/s; the slab's area fraction is 3/2 of it), rising at v_s,
+// so that the dense state comes within the suite's 0.1 s; make test-stress runs them the
+// 5 s of the issue.
+// A diagnostic stop is a failure here: these are scenes of ordinary physics.
+struct FedRiserCase {
+  double flux;
+  const char* preset;
+};
+class StressFedRisers : public ::testing::TestWithParam<FedRiserCase> {};
+
+TEST_P(StressFedRisers, RunsWithoutStopOrOverlap) {
+  const auto [flux, preset] = GetParam();
+  const double area_fraction = 1.5 * flux / (2620.0 * 1.42);
+  const Scene s = load_scene(fs::path(RISER_PRESETS_DIR) / (std::string(preset) + ".toml"),
+                             {fmt::format("feed.mass_flux={}", flux), "particles.random.temperature=0.01",
+                              fmt::format("particles.random.area_fraction={}", area_fraction),
+                              "particles.random.mean_velocity=[0.0, 1.42]", "engine.threads=1"});
+  const double seconds = step_multiplier() > 1 ? 5.0 : 0.1;
+  const auto steps = static_cast<std::uint64_t>(std::llround(seconds / s.dt_s));
+  const CaseResult r = stress(fmt::format("{}, {} kg/m2 s", preset, flux), s, steps, false, false);
+  EXPECT_TRUE(r.stopped.empty()) << r.stopped;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fluxes, StressFedRisers,
+    ::testing::Values(FedRiserCase{50.0, "riser-non-ideal"}, FedRiserCase{50.0, "riser-ideal"},
+                      FedRiserCase{50.0, "riser-ideal-particles-non-ideal-walls"},
+                      FedRiserCase{100.0, "riser-non-ideal"}, FedRiserCase{100.0, "riser-ideal"},
+                      FedRiserCase{100.0, "riser-ideal-particles-non-ideal-walls"},
+                      FedRiserCase{200.0, "riser-non-ideal"}, FedRiserCase{200.0, "riser-ideal"},
+                      FedRiserCase{200.0, "riser-ideal-particles-non-ideal-walls"}));
+
 TEST(StressStates, DenseBedInAStrongInflow) {
   const Scene s = load_scene(kData / "packed-inflow.toml");
   stress("packed bed, 5 m/s inflow", s, 100 * step_multiplier(), false, false);
@@ -281,14 +321,11 @@ TEST(StressDt, FromVerySmallToTheLargestAccepted) {
       << "above the limit must be refused at load time";
   for (double dt : {1e-6, 1e-5, 1e-4, largest * 0.999}) {
     const Scene s = load_scene(scene, {"gas.inflow_velocity=1.0", fmt::format("time.dt={:.17g}", dt)});
-    // The largest accepted dt may go unstable in the packed bed (the limits checked at load
-    // time are those no state escapes); then it must stop and say so.
+    // The drag is implicit: the packed bed holds at every dt the gas accepts.
     const auto steps = static_cast<std::uint64_t>(std::ceil(0.01 * step_multiplier() / dt));
     const CaseResult r = stress(fmt::format("packed bed, 1 m/s, dt = {:.3g} s", dt), s, std::min<std::uint64_t>(steps, 2000), false,
-                                dt > 1e-4);
-    if (!r.stopped.empty()) {
-      EXPECT_NE(r.stopped.find("reduce time.dt"), std::string::npos) << r.stopped;
-    }
+                                false);
+    EXPECT_TRUE(r.stopped.empty()) << r.stopped;
   }
 }
 
