@@ -117,14 +117,40 @@ void add_reaction(GasSolver& gas, double x, double y, Vec2 f, double depth) {
   subtract_folded(gas.source_y().values().data(), lattices.v.stencil(cv), lattices.v.deposit(cv), f.y / volume);
 }
 
+void add_drag_pairs(const std::vector<double*>& parts, Field2D& coefficient, Field2D& source) {
+  std::vector<double>& beta = coefficient.values();
+  std::vector<double>& b = source.values();
+  for (std::size_t k = 0; k < beta.size(); ++k) {
+    double sum_beta = 0.0, sum_b = 0.0;
+    for (double* part : parts) {
+      sum_beta += part[2 * k];
+      sum_b += part[2 * k + 1];
+      part[2 * k] = part[2 * k + 1] = 0.0;
+    }
+    beta[k] = sum_beta;
+    b[k] = sum_b;
+  }
+}
+
 void add_implicit_drag(GasSolver& gas, double x, double y, double beta, Vec2 target, double depth) {
   const double per_volume = beta / (gas.dx() * gas.dy() * depth);
   const GasNodeLattices lattices(gas.grid());
   const NodeLattice::Cell cu = lattices.u.cell(x, y), cv = lattices.v.cell(x, y);
-  deposit_drag(gas.drag_coefficient_x().values().data(), gas.drag_source_x().values().data(),
-               gas.u().values().data(), lattices.u.stencil(cu), lattices.u.deposit(cu), per_volume, target.x);
-  deposit_drag(gas.drag_coefficient_y().values().data(), gas.drag_source_y().values().data(),
-               gas.v().values().data(), lattices.v.stencil(cv), lattices.v.deposit(cv), per_volume, target.y);
+  // Through the same interleaved deposit as a run's, added onto what the fields hold.
+  for (const bool on_u : {true, false}) {
+    Field2D& coefficient = on_u ? gas.drag_coefficient_x() : gas.drag_coefficient_y();
+    Field2D& source = on_u ? gas.drag_source_x() : gas.drag_source_y();
+    std::vector<double> pairs(2 * coefficient.values().size(), 0.0), held(pairs.size(), 0.0);
+    for (std::size_t k = 0; k < coefficient.values().size(); ++k) {
+      held[2 * k] = coefficient.values()[k];
+      held[2 * k + 1] = source.values()[k];
+    }
+    const NodeLattice& lattice = on_u ? lattices.u : lattices.v;
+    const NodeLattice::Cell& c = on_u ? cu : cv;
+    deposit_drag(pairs.data(), (on_u ? gas.u() : gas.v()).values().data(), lattice.stencil(c), lattice.deposit(c),
+                 per_volume, on_u ? target.x : target.y);
+    add_drag_pairs({held.data(), pairs.data()}, coefficient, source);
+  }
 }
 
 namespace {

@@ -14,6 +14,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <vector>
+
+#include <emmintrin.h>
 
 #include "engine/floor_to_int.hpp"
 #include "engine/gas_solver.hpp"
@@ -238,25 +241,29 @@ inline void subtract_folded(double* field, const NodeStencil& s, const DepositSt
 // u_p the boundaries prescribe. Summed over the nodes the gas then loses exactly what the
 // particle gains, whatever the new velocities. `field` holds the gas velocity on the
 // lattice with the boundary values of the new level; per_volume is beta / V.
-inline void deposit_drag(double* beta_field, double* b_field, const double* field, const NodeStencil& s,
-                         const DepositStencil& d, double per_volume, double v_target) {
+//
+// The two parts are deposited interleaved, node k's beta at pairs[2 k] and its b at
+// pairs[2 k + 1] (offsets of the lattice's field), one 16-byte add per node;
+// add_drag_pairs sums such arrays into the gas's two fields.
+inline void add_pair(double* pairs, std::uint32_t node, __m128d value) {
+  double* p = pairs + 2 * static_cast<std::size_t>(node);
+  _mm_storeu_pd(p, _mm_add_pd(_mm_loadu_pd(p), value));
+}
+inline void deposit_drag(double* pairs, const double* field, const NodeStencil& s, const DepositStencil& d,
+                         double per_volume, double v_target) {
   double known = 0.0;
   for (int k = 0; k < 4; ++k) known += s.w[k] * (field[s.at[k]] - d.alpha[k] * field[d.target[k]]);
   const double b = per_volume * (v_target - known);
-  for (int k = 0; k < 4; ++k) {
-    beta_field[d.target[k]] += s.w[k] * d.alpha[k] * per_volume;
-    b_field[d.target[k]] += s.w[k] * b;
-  }
+  for (int k = 0; k < 4; ++k) add_pair(pairs, d.target[k], _mm_set_pd(s.w[k] * b, s.w[k] * d.alpha[k] * per_volume));
 }
 // The same for a stencil whose corners are all solved nodes (alpha 1, no prescribed part).
-inline void deposit_drag_solved(double* beta_field, double* b_field, const NodeStencil& s, double per_volume,
-                                double v_target) {
-  const double b = per_volume * v_target;
-  for (int k = 0; k < 4; ++k) {
-    beta_field[s.at[k]] += s.w[k] * per_volume;
-    b_field[s.at[k]] += s.w[k] * b;
-  }
+inline void deposit_drag_solved(double* pairs, const NodeStencil& s, double per_volume, double v_target) {
+  const __m128d both = _mm_set_pd(per_volume * v_target, per_volume);
+  for (int k = 0; k < 4; ++k) add_pair(pairs, s.at[k], _mm_mul_pd(_mm_set1_pd(s.w[k]), both));
 }
+// Sums interleaved deposits (deposit_drag), one array per part added in part order, into
+// the coefficient and source fields of one lattice, and leaves the parts zero.
+void add_drag_pairs(const std::vector<double*>& parts, Field2D& coefficient, Field2D& source);
 
 // Adds the reaction of a force F (N) exerted by the gas on a particle at (x, y) to the gas's
 // explicit momentum source: -F w / (dx dy D) folded onto the solved nodes, D the slab depth

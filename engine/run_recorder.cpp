@@ -158,6 +158,11 @@ constexpr int kAxialBands = 10;  // axial solids profile columns in timeseries.c
 // Profile samples are summed in units this long (BatchMeans); at the default sampling
 // interval of 1 ms a unit is 10 ms, far shorter than a batch of a 10 s window.
 constexpr std::size_t kSamplesPerUnit = 10;
+// The same for the wide accumulators (the axial profile's rows, the particle profiles'
+// bins): a unit of 100 samples is 0.1 s at the default interval, still a tenth of a
+// batch of a 10 s window, and keeps their sums, which a checkpoint and the run's last
+// sound state carry, under a megabyte each.
+constexpr std::size_t kWideSamplesPerUnit = 100;
 // The wall layer of timeseries.csv: particles whose centre is within two diameters of a
 // side wall, where the gas they feel falls to zero (MODEL.md 6).
 constexpr double kWallReachDiameters = 2.0;
@@ -269,10 +274,10 @@ RunRecorder::RunRecorder(std::filesystem::path dir, const Simulation& sim) : dir
     // Units of kSamplesPerUnit samples, grouped into statistics.batches batches at the end.
     for (std::size_t k = 0; k < s.statistics.profile_heights_m.size(); ++k)
       profiles_.emplace_back(static_cast<std::size_t>(sim.gas()->grid().nx), kSamplesPerUnit);
-    axial_.emplace_back(static_cast<std::size_t>(sim.gas()->grid().ny), kSamplesPerUnit);
+    axial_.emplace_back(static_cast<std::size_t>(sim.gas()->grid().ny), kWideSamplesPerUnit);
     for (double h : s.statistics.profile_heights_m)
       particle_profiles_.emplace_back(h, s.statistics.band_height_m, s.domain.width, s.statistics.bin_width_m,
-                                      s.particles.diameter_m, kSamplesPerUnit);
+                                      s.particles.diameter_m, kWideSamplesPerUnit);
     riser_means_.emplace_back(kRiserMeans.size(), kSamplesPerUnit);
   }
 }

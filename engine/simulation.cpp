@@ -301,7 +301,17 @@ void Simulation::apply_gas_forces() {
   const double* gas_v = gas.v().values().data();
   const bool reaction = scene_.forces.two_way;
   const bool lift = forces.shear_lift || forces.magnus_lift;
+  // The riser's beads are all alike: their mass and slab volume's reciprocals once.
+  const double common_diameter = scene_.particles.diameter_m;
+  const double common_mass = sphere_mass(common_diameter, scene_.particles.density_kg_m3);
+  const double inv_common_mass = 1.0 / common_mass, inv_common_volume = 1.0 / (cell_area * common_diameter);
+  // Where all four nodes of both lattices are solved ones (NodeLattice::solved), tested
+  // once per particle: a cell or more from each side that is not periodic.
+  const bool wrap_x = gas.grid().sides[0].kind == GasBoundaryKind::periodic;
+  const bool wrap_y = gas.grid().sides[2].kind == GasBoundaryKind::periodic;
+  const double x_inner_end = (nx - 1) * gas_dx, y_inner_end = (ny - 1) * gas_dy;
   drag_weight_.resize(particles_.size());
+  if (forces.drag) drag_stencils_.resize(particles_.size());
   if (forces.drag) {
     // Eq. 2's voidage function of every gas cell, once per step, rows shared among the
     // threads: particles met in slot order change cells too often for a cache of one.
@@ -322,10 +332,8 @@ void Simulation::apply_gas_forces() {
     PartDeposits& dep = deposits_[part];
     double stiffest = 0.0;  // the largest dt / tau of the part's particles
     if (reaction) dep.prepare_for(gas, forces.drag, lift);
-    double* beta_u = dep.beta_u.values().data();
-    double* beta_v = dep.beta_v.values().data();
-    double* drag_u = dep.drag_u.values().data();
-    double* drag_v = dep.drag_v.values().data();
+    double* drag_u = dep.drag_u.data();
+    double* drag_v = dep.drag_v.data();
     double* force_u = dep.force_u.values().data();
     double* force_v = dep.force_v.values().data();
     // In blocks, one pass per part: each particle's force is a long chain of dependent
@@ -334,10 +342,10 @@ void Simulation::apply_gas_forces() {
     // powers two at a time (drag_coefficients).
     constexpr std::size_t kBlock = 64;
     struct Slip {
-      NodeLattice::Cell u_cell, v_cell;
       NodeStencil u_nodes, v_nodes;
       Vec2 w;
       double speed, eps, voidage, diameter;
+      bool inside;  // a cell or more from every side that is not periodic: all nodes solved
     };
     std::array<Slip, kBlock> block;
     for (std::size_t b = begin; b < end; b += kBlock) {
@@ -346,16 +354,16 @@ void Simulation::apply_gas_forces() {
         const std::size_t i = b + k;
         const double x = particles_.x[i], y = particles_.y[i];
         Slip& s = block[k];
-        s.u_cell = lattices.u.cell(x, y);
-        s.v_cell = lattices.v.cell(x, y);
+        const NodeLattice::Cell u_cell = lattices.u.cell(x, y), v_cell = lattices.v.cell(x, y);
         // The gas cell holding the particle: the u lattice's columns and the v lattice's
         // rows are the cells' (both start at 0).
-        const int ci = std::clamp(s.u_cell.a, 0, nx - 1);
-        const int cj = std::clamp(s.v_cell.b, 0, ny - 1);
+        const int ci = std::clamp(u_cell.a, 0, nx - 1);
+        const int cj = std::clamp(v_cell.b, 0, ny - 1);
         s.diameter = 2.0 * particles_.radius[i];
         s.eps = eps(ci, cj);
-        s.u_nodes = lattices.u.stencil(s.u_cell);
-        s.v_nodes = lattices.v.stencil(s.v_cell);
+        s.u_nodes = lattices.u.stencil(u_cell);
+        s.v_nodes = lattices.v.stencil(v_cell);
+        s.inside = (wrap_x || (x >= gas_dx && x < x_inner_end)) && (wrap_y || (y >= gas_dy && y < y_inner_end));
         s.w = Vec2{interpolate(gas_u, s.u_nodes), interpolate(gas_v, s.v_nodes)} -
               Vec2{particles_.vx[i], particles_.vy[i]};
         s.speed = norm(s.w);
@@ -372,7 +380,8 @@ void Simulation::apply_gas_forces() {
         const Slip& s = block[k];
         const double d = s.diameter, e = s.eps;
         const Vec2 slip = s.w;
-        const double inv_m = 1.0 / particles_.mass[i];
+        // One division for the stiffness and the update, none for the riser's equal beads.
+        const double inv_m = particles_.mass[i] == common_mass ? inv_common_mass : 1.0 / particles_.mass[i];
         Vec2 f_lift;
         if (forces.needs_gradients()) {
           // Gradients only when a lift force or the torque is on (skip what is unused).
@@ -401,24 +410,24 @@ void Simulation::apply_gas_forces() {
           // dt beta (u' - v~) with beta = k / (1 + c), what the gas is given below.
           new_gas_weight = c * keep;
           if (reaction) {
-            const double per_volume = k_slip * keep / (cell_area * d);
-            if (lattices.u.solved(s.u_cell)) {
-              deposit_drag_solved(beta_u, drag_u, s.u_nodes, per_volume, target.x);
+            const double per_volume = k_slip * keep * (d == common_diameter ? inv_common_volume : 1.0 / (cell_area * d));
+            if (s.inside) {
+              deposit_drag_solved(drag_u, s.u_nodes, per_volume, target.x);
+              deposit_drag_solved(drag_v, s.v_nodes, per_volume, target.y);
             } else {
-              deposit_drag(beta_u, drag_u, gas_u, s.u_nodes, lattices.u.deposit(s.u_cell), per_volume, target.x);
-            }
-            if (lattices.v.solved(s.v_cell)) {
-              deposit_drag_solved(beta_v, drag_v, s.v_nodes, per_volume, target.y);
-            } else {
-              deposit_drag(beta_v, drag_v, gas_v, s.v_nodes, lattices.v.deposit(s.v_cell), per_volume, target.y);
+              const double x = particles_.x[i], y = particles_.y[i];
+              deposit_drag(drag_u, gas_u, s.u_nodes, lattices.u.deposit(lattices.u.cell(x, y)), per_volume, target.x);
+              deposit_drag(drag_v, gas_v, s.v_nodes, lattices.v.deposit(lattices.v.cell(x, y)), per_volume, target.y);
             }
           }
         }
         drag_weight_[i] = new_gas_weight;
+        if (forces.drag) drag_stencils_[i] = {s.u_nodes, s.v_nodes};
         if (reaction && lift) {
           const double per_volume = 1.0 / (cell_area * d);
-          subtract_folded(force_u, s.u_nodes, lattices.u.deposit(s.u_cell), f_lift.x * per_volume);
-          subtract_folded(force_v, s.v_nodes, lattices.v.deposit(s.v_cell), f_lift.y * per_volume);
+          const double x = particles_.x[i], y = particles_.y[i];
+          subtract_folded(force_u, s.u_nodes, lattices.u.deposit(lattices.u.cell(x, y)), f_lift.x * per_volume);
+          subtract_folded(force_v, s.v_nodes, lattices.v.deposit(lattices.v.cell(x, y)), f_lift.y * per_volume);
         }
       }
     }
@@ -432,10 +441,11 @@ void Simulation::apply_gas_forces() {
 
 void Simulation::PartDeposits::prepare_for(const GasSolver& gas, bool drag, bool lift) {
   // Sized once (zeros); return_gas_sources leaves them zero after adding them up.
-  for (auto [field, like, used] : {std::tuple{&beta_u, &gas.u(), drag}, std::tuple{&beta_v, &gas.v(), drag},
-                                   std::tuple{&drag_u, &gas.u(), drag}, std::tuple{&drag_v, &gas.v(), drag},
-                                   std::tuple{&force_u, &gas.u(), lift}, std::tuple{&force_v, &gas.v(), lift}}) {
-    if (!used) {
+  const std::size_t pairs_u = drag ? 2 * gas.u().values().size() : 0, pairs_v = drag ? 2 * gas.v().values().size() : 0;
+  if (drag_u.size() != pairs_u) drag_u.assign(pairs_u, 0.0);
+  if (drag_v.size() != pairs_v) drag_v.assign(pairs_v, 0.0);
+  for (auto [field, like] : {std::pair{&force_u, &gas.u()}, std::pair{&force_v, &gas.v()}}) {
+    if (!lift) {
       *field = Field2D();
     } else if (field->nx() != like->nx() || field->ny() != like->ny()) {
       *field = Field2D(like->nx(), like->ny());
@@ -449,6 +459,21 @@ void Simulation::return_gas_sources() {
   // any number of threads), and left zero for the next step in the same pass. A field no
   // part used is zero.
   GasSolver& gas = *gas_;
+  for (const bool on_u : {true, false}) {
+    Field2D& coefficient = on_u ? gas.drag_coefficient_x() : gas.drag_coefficient_y();
+    Field2D& source = on_u ? gas.drag_source_x() : gas.drag_source_y();
+    std::vector<double*> parts;
+    for (PartDeposits& d : deposits_) {
+      std::vector<double>& pairs = on_u ? d.drag_u : d.drag_v;
+      if (pairs.size() == 2 * coefficient.values().size()) parts.push_back(pairs.data());
+    }
+    if (parts.size() == kFixedSumParts) {
+      add_drag_pairs(parts, coefficient, source);
+    } else {
+      coefficient.fill(0.0);
+      source.fill(0.0);
+    }
+  }
   auto add_parts = [&](Field2D& into, Field2D PartDeposits::*member) {
     std::vector<double>& out = into.values();
     std::array<double*, kFixedSumParts> parts;
@@ -470,27 +495,21 @@ void Simulation::return_gas_sources() {
       out[k] = sum;
     }
   };
-  add_parts(gas.drag_coefficient_x(), &PartDeposits::beta_u);
-  add_parts(gas.drag_coefficient_y(), &PartDeposits::beta_v);
-  add_parts(gas.drag_source_x(), &PartDeposits::drag_u);
-  add_parts(gas.drag_source_y(), &PartDeposits::drag_v);
   add_parts(gas.source_x(), &PartDeposits::force_u);
   add_parts(gas.source_y(), &PartDeposits::force_v);
 }
 
 void Simulation::update_drag() {
   // The particles' side of the implicit drag (apply_gas_forces): v' = v~ + w (u' - v~),
-  // w = c / (1 + c), with u' the new gas velocity at the particle, interpolated as the
-  // deposit was.
+  // w = c / (1 + c), with u' the new gas velocity at the particle from the stencils the
+  // deposit used (the particles have not moved since).
   const GasSolver& gas = *gas_;
-  const GasNodeLattices lattices(gas.grid(), scene_.forces.wall_interpolation);
   const double* gas_u = gas.u().values().data();
   const double* gas_v = gas.v().values().data();
   pool_->for_each_chunk(particles_.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
-      const double x = particles_.x[i], y = particles_.y[i];
-      const double ux = interpolate(gas_u, lattices.u.stencil(lattices.u.cell(x, y)));
-      const double uy = interpolate(gas_v, lattices.v.stencil(lattices.v.cell(x, y)));
+      const DragStencils& st = drag_stencils_[i];
+      const double ux = interpolate(gas_u, st.u), uy = interpolate(gas_v, st.v);
       const double w = drag_weight_[i];
       particles_.vx[i] += w * (ux - particles_.vx[i]);
       particles_.vy[i] += w * (uy - particles_.vy[i]);

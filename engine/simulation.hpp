@@ -130,7 +130,7 @@ class Simulation {
   // order. The parts are fixed (kFixedSumParts), not one per thread, so that the sums do
   // not depend on the number of threads. Fields a scene does not use stay empty.
   struct PartDeposits {
-    Field2D beta_u, beta_v, drag_u, drag_v;  // the implicit drag: coefficient and source
+    std::vector<double> drag_u, drag_v;  // the implicit drag, coefficient and source interleaved (deposit_drag)
     Field2D force_u, force_v;                // the lift forces' reaction
     void prepare_for(const GasSolver& gas, bool drag, bool lift);
   };
@@ -138,6 +138,11 @@ class Simulation {
   // Per particle slot, from gas_forces to drag_update: the weight w = c / (1 + c) of the new
   // gas in its new velocity, c = dt k / m of its drag this step.
   std::vector<double> drag_weight_;
+  // And the nodes its gas velocity was interpolated from.
+  struct DragStencils {
+    NodeStencil u, v;
+  };
+  std::vector<DragStencils> drag_stencils_;
   // Per part of the force loop: its stiffest particle's dt / tau of the drag.
   std::array<double, kFixedSumParts> stiffest_{};
   std::vector<double> voidage_;                    // per gas cell: eps^-2.7, row by row

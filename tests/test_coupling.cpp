@@ -233,6 +233,8 @@ TEST(Coupling, ImplicitDragGivesTheGasExactlyWhatTheParticlesTake) {
     };
     std::vector<Particle> particles;
     const double per = 1.0 / (gas.dx() * gas.dy() * depth);
+    // The run's own path: interleaved deposits, then summed into the gas's fields.
+    std::vector<double> pairs_u(2 * gas.u().values().size(), 0.0), pairs_v(2 * gas.v().values().size(), 0.0);
     for (int k = 0; k < 3000; ++k) {
       Particle p{ux(rng), uy(rng), beta(rng), {speed(rng), speed(rng)}};
       if (k % 8 == 0) p.x = edge(rng);
@@ -242,11 +244,13 @@ TEST(Coupling, ImplicitDragGivesTheGasExactlyWhatTheParticlesTake) {
       if (k % 8 == 4) p = {edge(rng), edge(rng), p.beta, p.v};
       particles.push_back(p);
       const NodeLattice::Cell cu = lattices.u.cell(p.x, p.y), cv = lattices.v.cell(p.x, p.y);
-      deposit_drag(gas.drag_coefficient_x().values().data(), gas.drag_source_x().values().data(),
-                   gas.u().values().data(), lattices.u.stencil(cu), lattices.u.deposit(cu), p.beta * per, p.v.x);
-      deposit_drag(gas.drag_coefficient_y().values().data(), gas.drag_source_y().values().data(),
-                   gas.v().values().data(), lattices.v.stencil(cv), lattices.v.deposit(cv), p.beta * per, p.v.y);
+      deposit_drag(pairs_u.data(), gas.u().values().data(), lattices.u.stencil(cu), lattices.u.deposit(cu),
+                   p.beta * per, p.v.x);
+      deposit_drag(pairs_v.data(), gas.v().values().data(), lattices.v.stencil(cv), lattices.v.deposit(cv),
+                   p.beta * per, p.v.y);
     }
+    add_drag_pairs({pairs_u.data()}, gas.drag_coefficient_x(), gas.drag_source_x());
+    add_drag_pairs({pairs_v.data()}, gas.drag_coefficient_y(), gas.drag_source_y());
     // Nothing on a face the solver does not update.
     for (int j = 0; j < 40; ++j)
       for (const int i : {0, 16}) EXPECT_EQ(gas.drag_coefficient_x()(i, j), 0.0);
