@@ -20,10 +20,10 @@
 #include "app/bench_command.hpp"
 #include "app/progress.hpp"
 #include "app/run_setup.hpp"
+#include "app/summary_command.hpp"
 #ifdef RISER_WITH_RENDER
 #include "app/paraview_output.hpp"
 #include "app/plot_command.hpp"
-#include "app/summary_command.hpp"
 #include "app/render_command.hpp"
 #endif
 #include "engine/atomic_file.hpp"

@@ -120,6 +120,17 @@ void add_reaction(GasSolver& gas, double x, double y, Vec2 f, double depth) {
 void add_drag_pairs(const std::vector<double*>& parts, Field2D& coefficient, Field2D& source) {
   std::vector<double>& beta = coefficient.values();
   std::vector<double>& b = source.values();
+  if (parts.size() == 2) {  // the engine's two fixed parts (kFixedSumParts), in one pass
+    double* p0 = parts[0];
+    double* p1 = parts[1];
+    for (std::size_t k = 0; k < beta.size(); ++k) {
+      beta[k] = p0[2 * k] + p1[2 * k];
+      b[k] = p0[2 * k + 1] + p1[2 * k + 1];
+    }
+    std::fill(p0, p0 + 2 * beta.size(), 0.0);
+    std::fill(p1, p1 + 2 * beta.size(), 0.0);
+    return;
+  }
   for (std::size_t k = 0; k < beta.size(); ++k) {
     double sum_beta = 0.0, sum_b = 0.0;
     for (double* part : parts) {
@@ -228,8 +239,19 @@ void compute_void_fraction(const ParticleArrays& p, PorosityModel model, GasSolv
     Field2D& solid = solid_parts[part];
     if (solid.nx() != g.nx || solid.ny() != g.ny) solid = Field2D(g.nx, g.ny);
     solid.fill(0.0);
-    for (std::size_t n = begin; n < end; ++n)
-      add_solid_area(solid, g, dx, dy, inv_dx, inv_dy, wrap_x, wrap_y, p.x[n], p.y[n], p.radius[n]);
+    for (std::size_t n = begin; n < end; ++n) {
+      // Most disks lie inside one cell (the riser's cells are ten diameters wide): that
+      // case here, without the call.
+      const double cx = p.x[n], cy = p.y[n], r = p.radius[n];
+      const int i0 = floor_to_int((cx - r) * inv_dx), i1 = floor_to_int((cx + r) * inv_dx);
+      const int j0 = floor_to_int((cy - r) * inv_dy), j1 = floor_to_int((cy + r) * inv_dy);
+      if (i0 == i1 && j0 == j1 && i0 >= 0 && i0 < g.nx && j0 >= 0 && j0 < g.ny && cy - r >= j0 * dy &&
+          cy + r < (j0 + 1) * dy) {
+        solid(i0, j0) += std::numbers::pi * r * r;
+        continue;
+      }
+      add_solid_area(solid, g, dx, dy, inv_dx, inv_dy, wrap_x, wrap_y, cx, cy, r);
+    }
   };
   if (pool) {
     pool->for_each_fixed_part(p.size(), kFixedSumParts, sum_part);

@@ -100,9 +100,12 @@ struct NodeLattice {
   // Whether all four corners are nodes the solver updates (then the deposit goes to the
   // corners themselves with alpha 1): true for nearly every particle.
   bool solved(const Cell& c) const {
-    if (!ghosts) return true;
-    auto in = [](const LatticeAxis& ax, int k) { return ax.wrap > 0 || (k >= ax.solved_lo && k <= ax.solved_hi); };
-    return in(x, c.a) && in(x, c.a1) && in(y, c.b) && in(y, c.b1);
+    // Without branches: the corners lie in order along each axis (a periodic one wraps,
+    // and all its nodes are solved).
+    auto in = [](const LatticeAxis& ax, int lo, int hi) {
+      return (ax.wrap > 0) | ((lo >= ax.solved_lo) & (hi <= ax.solved_hi));
+    };
+    return (!ghosts) | (in(x, c.a, c.a1) & in(y, c.b, c.b1));
   }
   DepositStencil deposit(const Cell& c) const;
   std::uint32_t offset(int i, int j) const { return static_cast<std::uint32_t>((j + 1) * stride + i + 1); }
@@ -156,7 +159,7 @@ inline NodeStencil NodeLattice::stencil(const Cell& c) const {
   return st;
 }
 
-inline DepositStencil NodeLattice::deposit(const Cell& c) const {
+[[gnu::always_inline]] inline DepositStencil NodeLattice::deposit(const Cell& c) const {
   const int ta = x.target(c.a), ta1 = x.target(c.a1), tb = y.target(c.b), tb1 = y.target(c.b1);
   DepositStencil d;
   d.target = {offset(ta, tb), offset(ta1, tb), offset(ta, tb1), offset(ta1, tb1)};

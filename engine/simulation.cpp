@@ -305,11 +305,6 @@ void Simulation::apply_gas_forces() {
   const double common_diameter = scene_.particles.diameter_m;
   const double common_mass = sphere_mass(common_diameter, scene_.particles.density_kg_m3);
   const double inv_common_mass = 1.0 / common_mass, inv_common_volume = 1.0 / (cell_area * common_diameter);
-  // Where all four nodes of both lattices are solved ones (NodeLattice::solved), tested
-  // once per particle: a cell or more from each side that is not periodic.
-  const bool wrap_x = gas.grid().sides[0].kind == GasBoundaryKind::periodic;
-  const bool wrap_y = gas.grid().sides[2].kind == GasBoundaryKind::periodic;
-  const double x_inner_end = (nx - 1) * gas_dx, y_inner_end = (ny - 1) * gas_dy;
   drag_weight_.resize(particles_.size());
   if (forces.drag) drag_stencils_.resize(particles_.size());
   if (forces.drag) {
@@ -342,10 +337,11 @@ void Simulation::apply_gas_forces() {
     // powers two at a time (drag_coefficients).
     constexpr std::size_t kBlock = 64;
     struct Slip {
+      NodeLattice::Cell u_cell, v_cell;
       NodeStencil u_nodes, v_nodes;
       Vec2 w;
       double speed, eps, voidage, diameter;
-      bool inside;  // a cell or more from every side that is not periodic: all nodes solved
+      bool u_solved, v_solved;  // all four corners nodes the solver updates
     };
     std::array<Slip, kBlock> block;
     for (std::size_t b = begin; b < end; b += kBlock) {
@@ -354,7 +350,8 @@ void Simulation::apply_gas_forces() {
         const std::size_t i = b + k;
         const double x = particles_.x[i], y = particles_.y[i];
         Slip& s = block[k];
-        const NodeLattice::Cell u_cell = lattices.u.cell(x, y), v_cell = lattices.v.cell(x, y);
+        const NodeLattice::Cell& u_cell = s.u_cell = lattices.u.cell(x, y);
+        const NodeLattice::Cell& v_cell = s.v_cell = lattices.v.cell(x, y);
         // The gas cell holding the particle: the u lattice's columns and the v lattice's
         // rows are the cells' (both start at 0).
         const int ci = std::clamp(u_cell.a, 0, nx - 1);
@@ -363,7 +360,8 @@ void Simulation::apply_gas_forces() {
         s.eps = eps(ci, cj);
         s.u_nodes = lattices.u.stencil(u_cell);
         s.v_nodes = lattices.v.stencil(v_cell);
-        s.inside = (wrap_x || (x >= gas_dx && x < x_inner_end)) && (wrap_y || (y >= gas_dy && y < y_inner_end));
+        s.u_solved = lattices.u.solved(u_cell);
+        s.v_solved = lattices.v.solved(v_cell);
         s.w = Vec2{interpolate(gas_u, s.u_nodes), interpolate(gas_v, s.v_nodes)} -
               Vec2{particles_.vx[i], particles_.vy[i]};
         s.speed = norm(s.w);
@@ -411,13 +409,15 @@ void Simulation::apply_gas_forces() {
           new_gas_weight = c * keep;
           if (reaction) {
             const double per_volume = k_slip * keep * (d == common_diameter ? inv_common_volume : 1.0 / (cell_area * d));
-            if (s.inside) {
+            if (s.u_solved) {
               deposit_drag_solved(drag_u, s.u_nodes, per_volume, target.x);
+            } else {
+              deposit_drag(drag_u, gas_u, s.u_nodes, lattices.u.deposit(s.u_cell), per_volume, target.x);
+            }
+            if (s.v_solved) {
               deposit_drag_solved(drag_v, s.v_nodes, per_volume, target.y);
             } else {
-              const double x = particles_.x[i], y = particles_.y[i];
-              deposit_drag(drag_u, gas_u, s.u_nodes, lattices.u.deposit(lattices.u.cell(x, y)), per_volume, target.x);
-              deposit_drag(drag_v, gas_v, s.v_nodes, lattices.v.deposit(lattices.v.cell(x, y)), per_volume, target.y);
+              deposit_drag(drag_v, gas_v, s.v_nodes, lattices.v.deposit(s.v_cell), per_volume, target.y);
             }
           }
         }
@@ -425,9 +425,8 @@ void Simulation::apply_gas_forces() {
         if (forces.drag) drag_stencils_[i] = {s.u_nodes, s.v_nodes};
         if (reaction && lift) {
           const double per_volume = 1.0 / (cell_area * d);
-          const double x = particles_.x[i], y = particles_.y[i];
-          subtract_folded(force_u, s.u_nodes, lattices.u.deposit(lattices.u.cell(x, y)), f_lift.x * per_volume);
-          subtract_folded(force_v, s.v_nodes, lattices.v.deposit(lattices.v.cell(x, y)), f_lift.y * per_volume);
+          subtract_folded(force_u, s.u_nodes, lattices.u.deposit(s.u_cell), f_lift.x * per_volume);
+          subtract_folded(force_v, s.v_nodes, lattices.v.deposit(s.v_cell), f_lift.y * per_volume);
         }
       }
     }

@@ -167,7 +167,7 @@ TEST(Cli, RiserSectionWithGasRunsAndWritesGasOutputs) {
   EXPECT_NE(header.find("solids_holdup_kg_m"), std::string::npos) << header;
   std::ifstream in(dir / "summary.json");
   const auto j = nlohmann::json::parse(in);
-  for (const char* stage : {"void_fraction", "gas_solve", "gas_forces", "gas_sources", "external_forces", "free_flight", "outflow"})
+  for (const char* stage : {"void_fraction", "gas_solve", "gas_forces", "gas_sources", "drag_update", "external_forces", "free_flight", "outflow"})
     EXPECT_TRUE(j["stage_profile"].contains(stage)) << stage;
   // The pressure correction reached its default tolerance (1e-4), and the mass it leaves
   // unbalanced in a step is a small fraction of that, relative to rho / dt.

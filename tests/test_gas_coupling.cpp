@@ -69,7 +69,7 @@ TEST(GasCoupling, SettlingParticleReachesTerminalVelocityAndFollowsEq1) {
   EXPECT_LT(worst, 2.0 * g * sim.scene().dt_s + 1e-3 * vt);
   EXPECT_NEAR(-sim.particles().vy[0], vt, 0.005 * vt);
   EXPECT_NEAR(vt, 3.58, 0.02);
-  for (const char* stage : {"void_fraction", "gas_solve", "gas_forces", "external_forces", "free_flight"}) {
+  for (const char* stage : {"void_fraction", "gas_solve", "gas_forces", "drag_update", "external_forces", "free_flight"}) {
     bool found = false;
     for (const auto& name : sim.profile().names()) found = found || name == stage;
     EXPECT_TRUE(found) << stage;
