@@ -25,6 +25,24 @@ TEST(Long, ABedBelowMinimumFluidizationRestsFor2sAndThePressureCarriesItsDrag) {
   EXPECT_LT(b.drag_pa, 0.5 * b.weight_pa);
 }
 
+TEST(Long, AGentlyFluidizedBedIsCarriedByTheGas) {
+  // The fast suite's fluidized bed at 0.6 m/s, three times minimum fluidization: gentle
+  // enough that hardly a bead rests on the distributor, so the pressure drop carries the
+  // bed's weight (issue 35: within 3 %; measured 0.2 %). About 4 minutes: a bed so near
+  // minimum fluidization keeps its beads in contact (docs/stability.md, "Resting beds").
+  Simulation sim(load_scene(std::string(RISER_TEST_DATA_DIR) + "/fluidized-bed.toml", {"gas.inflow_velocity=0.6"}));
+  double carried = 0.0, weight = 0.0;
+  while (sim.time() < 2.0) {
+    ASSERT_NO_THROW(sim.step()) << "t = " << sim.time();
+    if (sim.time() > 0.5 && sim.steps() % 20 == 0) {
+      const test::BedBalance b = test::bed_balance(sim);
+      carried += b.pressure_carries_pa;
+      weight += b.weight_pa;
+    }
+  }
+  EXPECT_NEAR(carried / weight, 1.0, 0.03);
+}
+
 TEST(Long, HaffsLawWith20000Disks) {
   // Sampling noise ~ 1/sqrt(N) = 0.7 %: the 5 % band of MODEL.md 9 is then a sharp test.
   const double d = 5e-4, nu = 0.05, e = 0.9;

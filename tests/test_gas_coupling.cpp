@@ -221,21 +221,27 @@ Scene fluidized_bed(double superficial_m_s, double depth_m = 0.02) {
 }
 
 TEST(GasCoupling, AFluidizedBedIsCarriedByTheGasWithoutADiagnosticStop) {
+  // At 1 m/s, five times minimum fluidization, the bed bubbles for 2 s without a stop.
+  // Averaged over 1.5 s the pressure field carries exactly the drag the beads feel (the
+  // exchange's momentum balance), and the drag nearly all their weight: the rest, 3 %
+  // here, is taken by the beads that the collapsing bubbles drop on the distributor. (At
+  // 0.6 m/s the gas carries the weight within 0.2 %, but a bed so near minimum
+  // fluidization costs a hundred times the collisions: Long.AGentlyFluidizedBedIsCarried.)
   Simulation sim(fluidized_bed(1.0));
-  double carried = 0.0, weight = 0.0;
-  int samples = 0;
+  double carried = 0.0, drag = 0.0, weight = 0.0;
   while (sim.time() < 2.0) {
     ASSERT_NO_THROW(sim.step()) << "t = " << sim.time();
     if (sim.time() > 0.5 && sim.steps() % 20 == 0) {
       const test::BedBalance b = test::bed_balance(sim);
       carried += b.pressure_carries_pa;
+      drag += b.drag_pa;
       weight += b.weight_pa;
-      ++samples;
     }
   }
   ASSERT_EQ(sim.particles_removed(), 0u);  // the bed stayed in the column
-  // Averaged over 1.5 s of bubbling: the gas carries the bed's weight.
-  EXPECT_NEAR(carried / weight, 1.0, 0.03);
+  EXPECT_NEAR(carried / drag, 1.0, 0.01);
+  EXPECT_GT(carried / weight, 0.95);
+  EXPECT_LT(carried / weight, 1.01);
 }
 
 TEST(GasCoupling, ABedBelowMinimumFluidizationRestsAndThePressureCarriesItsDrag) {
