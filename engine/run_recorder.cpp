@@ -464,6 +464,10 @@ void RunRecorder::finish(const Simulation& sim, double wall_time_s) {
     window["batches"] = riser_means_.front().batches(nb);
     const auto mean = riser_means_.front().mean(nb), error = riser_means_.front().standard_error(nb);
     for (std::size_t k = 0; k < kRiserMeans.size(); ++k) window[kRiserMeans[k]] = {{"mean", mean[k]}, {"error", error[k]}};
+    // The pressure drop holds the gas's own weight between the probes as well as the
+    // solids' (MODEL.md 9): rho_g g dy, about 25 Pa over 1.8 m of the paper's riser.
+    const auto probes = pressure_probes(s);
+    window["gas_head_pa"] = s.gas.properties.density() * std::abs(s.gravity_m_s2.y) * (probes[1] - probes[0]);
     nlohmann::ordered_json heights = nlohmann::ordered_json::array();
     const double w = s.domain.width;
     for (const ParticleProfile& profile : particle_profiles_) {
