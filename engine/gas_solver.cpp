@@ -7,6 +7,7 @@
 #include <vector>
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#include <fmt/format.h>
 #endif
 
 #include "engine/pressure_correction.hpp"
@@ -586,12 +587,36 @@ void GasSolver::restore(ByteReader& r) {
   const auto nx = r.get<std::int32_t>("the gas grid");
   const auto ny = r.get<std::int32_t>("the gas grid");
   if (nx != grid_.nx || ny != grid_.ny) r.fail("the gas grid", "it differs from the scene's");
-  for (Field2D* f :
-       {&p_, &rho_, &eps_, &eps_next_, &rho_old_, &eps_old_, &u_, &v_}) {
-    std::vector<double> values = r.get_vector<double>("a gas field");
-    if (values.size() != f->values().size())
-      r.fail("a gas field", "its size differs from the grid's");
-    f->values() = std::move(values);
+  // What each field may hold: a restored state the solver cannot step (a density of zero,
+  // a void fraction above one) is refused here, not found later as a singular pressure
+  // operator.
+  enum class Range { finite, positive, fraction };
+  struct Stored {
+    Field2D* field;
+    const char* name;
+    Range range;
+  };
+  const Stored fields[] = {{&p_, "the gas pressure", Range::finite},
+                           {&rho_, "the gas density", Range::positive},
+                           {&eps_, "the void fraction", Range::fraction},
+                           {&eps_next_, "the next void fraction", Range::fraction},
+                           {&rho_old_, "the previous gas density", Range::positive},
+                           {&eps_old_, "the previous void fraction", Range::fraction},
+                           {&u_, "the gas velocity u", Range::finite},
+                           {&v_, "the gas velocity v", Range::finite}};
+  for (const Stored& f : fields) {
+    std::vector<double> values = r.get_vector<double>(f.name);
+    if (values.size() != f.field->values().size()) r.fail(f.name, "its size differs from the grid's");
+    for (const double x : values) {
+      const bool ok = std::isfinite(x) && (f.range == Range::finite || x > 0.0) &&
+                      (f.range != Range::fraction || x <= 1.0);
+      if (!ok)
+        r.fail(f.name, fmt::format("it holds {}, outside {}", x,
+                                   f.range == Range::finite     ? "the finite numbers"
+                                   : f.range == Range::positive ? "(0, inf)"
+                                                                : "(0, 1]"));
+    }
+    f.field->values() = std::move(values);
   }
   pressure_->restore(r);
 }

@@ -106,12 +106,12 @@ void PressureCorrection::factorise() {
   if (f.kind == Factor::Kind::band) {
     f.band.clear();
     for_each_entry([&](int r, int c, double v) { f.band.add_lower(r, c, v); });
-    if (!f.band.factorize()) throw std::runtime_error("gas: the pressure-correction operator is not positive definite");
+    if (!f.band.factorize()) throw PressureOperatorError("the pressure-correction operator is not positive definite");
   } else if (f.kind == Factor::Kind::split_band) {
     f.split.clear();
     for_each_entry([&](int r, int c, double v) { f.split.add_lower(r, c, v); });
     if (!f.split.factorize(pool_))
-      throw std::runtime_error("gas: the pressure-correction operator is not positive definite");
+      throw PressureOperatorError("the pressure-correction operator is not positive definite");
   } else {
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(3 * static_cast<std::size_t>(n_));
@@ -122,7 +122,7 @@ void PressureCorrection::factorise() {
     if (first) f.ldlt.analyzePattern(f.matrix);  // the pattern never changes
     f.ldlt.factorize(f.matrix);
     if (f.ldlt.info() != Eigen::Success)
-      throw std::runtime_error("gas: the pressure-correction operator is not positive definite");
+      throw PressureOperatorError("the pressure-correction operator is not positive definite");
   }
   factor_diag_ = diag_;
   factor_west_ = west_;
@@ -247,7 +247,7 @@ void PressureCorrection::restore(ByteReader& r) {
   south_ = std::move(s);
   try {
     factorise();
-  } catch (const std::runtime_error&) {
+  } catch (const PressureOperatorError&) {
     r.fail("the pressure stencil", "it is not positive definite");
   }
   diag_ = current_d;

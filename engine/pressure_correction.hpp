@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "engine/worker_pool.hpp"
@@ -17,6 +18,13 @@
 #include "engine/checkpoint_io.hpp"
 
 namespace riser {
+
+// The operator of a step cannot be factorised: a coefficient of the gas or of the drag it
+// holds is not finite, so the state has gone beyond what the solver can step.
+class PressureOperatorError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct PressureSolveReport {
   int preconditioner_solves = 0;

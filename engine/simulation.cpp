@@ -12,6 +12,7 @@
 #include "engine/floor_to_int.hpp"
 #include "engine/particle_forces.hpp"
 #include "engine/placement.hpp"
+#include "engine/pressure_correction.hpp"
 #include "engine/stability.hpp"
 
 namespace riser {
@@ -245,7 +246,7 @@ void Simulation::step() {
         break;
       case StageKind::gas_forces: apply_gas_forces(); break;
       case StageKind::gas_sources: return_gas_sources(); break;
-      case StageKind::gas_solve: gas_report_ = gas_->step(scene_.dt_s, scene_.gravity_m_s2); break;
+      case StageKind::gas_solve: solve_gas(); break;
       case StageKind::drag_update: update_drag(); break;
       case StageKind::free_flight: driver_.advance_to(t_end); break;
       case StageKind::outflow: remove_outflow(); break;
@@ -256,6 +257,17 @@ void Simulation::step() {
   // Garbage must not propagate: stop at the first step that leaves a non-finite or
   // non-physical state, and say where (engine/stability.hpp).
   if (auto unstable = find_instability(*this, pool_.get())) throw StepFailure("the state went unstable " + *unstable);
+}
+
+void Simulation::solve_gas() {
+  try {
+    gas_report_ = gas_->step(scene_.dt_s, scene_.gravity_m_s2);
+  } catch (const PressureOperatorError& e) {
+    // Every value was finite at the last step's check, yet the drag or the gas now holds
+    // one that is not: a speed so large that its square overflows.
+    throw StepFailure(fmt::format("the gas step failed at t = {:g} s: {}; {}", time(), e.what(),
+                                  describe_fastest_particle(*this)));
+  }
 }
 
 void Simulation::run_until(double t_s) {

@@ -103,6 +103,8 @@ class Simulation {
   void apply_gas_forces();
   void return_gas_sources();
   void update_drag();
+  // The gas step; a pressure operator it cannot factorise stops the run as a StepFailure.
+  void solve_gas();
   void remove_outflow();
   void feed_particles();
   void update_feed_velocity();

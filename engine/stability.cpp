@@ -114,4 +114,18 @@ std::optional<std::string> find_instability(const Simulation& sim, WorkerPool* p
   return std::nullopt;
 }
 
+std::string describe_fastest_particle(const Simulation& sim) {
+  const ParticleArrays& p = sim.particles();
+  if (p.size() == 0) return "there are no particles";
+  std::size_t fastest = 0;
+  double top = -1.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    // The larger component, not the norm: the norm of a huge velocity overflows.
+    const double speed = std::max(std::abs(p.vx[i]), std::abs(p.vy[i]));
+    if (speed > top) top = speed, fastest = i;
+  }
+  return fmt::format("the fastest particle, {}, is at ({:g}, {:g}) m with velocity ({:g}, {:g}) m/s", p.id[fastest],
+                     p.x[fastest], p.y[fastest], p.vx[fastest], p.vy[fastest]);
+}
+
 }  // namespace riser

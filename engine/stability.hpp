@@ -38,4 +38,8 @@ std::vector<std::string> dt_limit_violations(const Scene& s);
 // scan, each over the particles and rows its own loops wrote.
 std::optional<std::string> find_instability(const Simulation& sim, WorkerPool* pool = nullptr);
 
+// The fastest particle, where it is and how fast it moves: the first suspect when a step
+// cannot be solved although every value is still finite.
+std::string describe_fastest_particle(const Simulation& sim);
+
 }  // namespace riser

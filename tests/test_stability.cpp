@@ -31,6 +31,31 @@ TEST(Stability, AStateThatIsNotFiniteStopsTheStepAndSaysWhereAndWhen) {
   }
 }
 
+TEST(Stability, AnOverflowingSpeedStopsTheStepWithTheFastestParticleNamed) {
+  // 1e254 m/s is finite, its square is not: the drag per unit slip is infinite and the
+  // implicit exchange's weights are no numbers. The gas step cannot factorise its pressure
+  // operator; the run stops there, as a step failure naming the particle.
+  Scene s = test::walled_box(0.02, 0.2);
+  s.gas.enabled = true;
+  s.gas.cells_x = 4;
+  s.gas.cells_y = 40;
+  s.gravity_m_s2 = {0.0, -9.81};
+  s.dt_s = 1e-4;
+  s.particles.list.push_back({0.01, 0.1, 1e254, 0.0, 0.0});
+  s.particles.list.push_back({0.005, 0.05, 0.0, 0.0, 0.0});
+  Simulation sim(s);
+  try {
+    sim.step();
+    FAIL() << "the step should have stopped";
+  } catch (const StepFailure& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("the gas step failed at t = 0 s"), std::string::npos) << what;
+    EXPECT_NE(what.find("the fastest particle, 0, is at (0.01, 0.1) m with velocity (1e+254, "),
+              std::string::npos)
+        << what;
+  }
+}
+
 TEST(Stability, TheDragNeedsNoLoadTimeLimit) {
   // The implicit drag is stable at any loading: only the gas's own explicit limit remains,
   // and a dt far beyond a particle's drag relaxation time is accepted.
