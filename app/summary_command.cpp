@@ -1,5 +1,6 @@
 #include "app/summary_command.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -8,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "engine/atomic_file.hpp"
@@ -91,6 +93,8 @@ CLI::App* add_summary_command(CLI::App& app, SummaryOptions& o) {
   cmd->add_option("runs", o.runs, "Output directories of finished runs")->required()->check(CLI::ExistingDirectory);
   cmd->add_option("--label", o.labels, "The case of each run, in order (default: its title); equal labels form one "
                                         "ensemble");
+  cmd->add_option("--only", o.only, "Only these quantities, in this order (for example solids_holdup_kg_m "
+                                    "wall_core_ratio@0.2)");
   cmd->add_option("--csv", o.csv, "Also write the table as CSV (case, runs, quantity, mean, between, within)");
   return cmd;
 }
@@ -115,6 +119,15 @@ int run_summary(const SummaryOptions& o) {
   if (o.labels.size() > o.runs.size()) {
     fmt::print(stderr, "riser: error: {} labels for {} runs\n", o.labels.size(), o.runs.size());
     return 2;
+  }
+  if (!o.only.empty()) {
+    for (const std::string& q : o.only)
+      if (std::find(quantities.begin(), quantities.end(), q) == quantities.end()) {
+        fmt::print(stderr, "riser: error: --only {}: no run has this quantity; they have: {}\n", q,
+                   fmt::join(quantities, " "));
+        return 2;
+      }
+    quantities = o.only;
   }
   std::string table = "| case | runs |";
   std::string rule = "|---|---:|";

@@ -1,5 +1,5 @@
 #pragma once
-// `riser summary RUN... [--label L...] [--csv FILE]`: the averaging window's readings of
+// `riser summary RUN... [--label L...] [--only Q...] [--csv FILE]`: the averaging window's readings of
 // finished riser runs in one table (summary.json's window, the wall-cluster histogram).
 // Runs given the same label are one case run with several seeds: they are combined into
 // one estimate with the error bars of engine/ensemble.hpp.
@@ -15,7 +15,8 @@ namespace riser::app {
 struct SummaryOptions {
   std::vector<std::string> runs;
   std::vector<std::string> labels;
-  std::string csv;  // also write the long table here
+  std::vector<std::string> only;  // these quantities only, in this order (default: all)
+  std::string csv;                 // also write the long table here
 };
 
 CLI::App* add_summary_command(CLI::App& app, SummaryOptions& o);

@@ -213,6 +213,44 @@ TEST(Cli, LateralProfilesWithErrorBars) {
   EXPECT_NE(bad.output.find("[gas]"), std::string::npos) << bad.output;
 }
 
+TEST(Cli, SummaryCombinesSeedsOfACaseAndKeepsTheQuantitiesAsked) {
+  // Two seeds of the fed mini riser with a short averaging window: one label makes them one
+  // case, whose hold-up is the mean of the two runs' own window means.
+  const std::string base = "run " + std::string(RISER_TEST_DATA_DIR) +
+                           "/mini-riser.toml -q --set feed.mass_flux=25 --until 0.04 --set statistics.average_from=0.01"
+                           " --set statistics.batches=3 --set statistics.interval=1e-3"
+                           " --set statistics.profile_heights=[0.05]";
+  std::vector<fs::path> dirs;
+  double holdup_sum = 0.0;
+  for (const char* seed : {"1", "2"}) {
+    dirs.push_back(temp_dir(std::string("summary-") + seed));
+    const auto r = riser(base + " --set seed=" + seed + " --out " + dirs.back().string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::ifstream in(dirs.back() / "summary.json");
+    holdup_sum += nlohmann::json::parse(in)["window"]["solids_holdup_kg_m"]["mean"].get<double>();
+  }
+  const fs::path csv = temp_dir("summary-table") / "table.csv";
+  const auto r = riser("summary " + dirs[0].string() + " " + dirs[1].string() +
+                       " --label mini mini --only solids_holdup_kg_m wall_core_ratio@0.05 --csv " + csv.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("| case | runs | solids_holdup_kg_m | wall_core_ratio@0.05 |"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("pressure_drop_pa"), std::string::npos) << r.output;  // not asked for
+  EXPECT_NE(r.output.find("| mini | 2 |"), std::string::npos) << r.output;
+  std::ifstream in(csv);
+  std::string line;
+  bool found = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("mini,2,solids_holdup_kg_m,", 0) != 0) continue;
+    found = true;
+    const double mean = std::stod(line.substr(std::string("mini,2,solids_holdup_kg_m,").size()));
+    EXPECT_NEAR(mean, 0.5 * holdup_sum, 1e-12 * holdup_sum) << line;
+  }
+  EXPECT_TRUE(found) << "no hold-up row in " << csv;
+  const auto bad = riser("summary " + dirs[0].string() + " --only wall_core_ratio@0.3");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("--only wall_core_ratio@0.3: no run has this quantity"), std::string::npos) << bad.output;
+}
+
 TEST(Cli, SteadyFedRiserPassesItsFeedThroughTheOutlet) {
   // 25 kg/m^2 s fed at the bottom of the mini riser (0.1 m, 5 m/s): once the particles
   // have crossed it (well under 0.2 s) the mass flux out matches the feed. Over 0.1 s that
