@@ -15,12 +15,14 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# The main job on the default preset: the paper's non-ideal riser, its first 3 s filmed
-# headless (40 s on 2 cores once built).
+# The main job on the default preset: the paper's non-ideal riser fed at four times its
+# solids flux (presets/riser-dense-non-ideal.toml, the preset that shows the paper's falling
+# wall clusters), its first 4 s filmed headless, the window following the densest region.
 demo: build
-	@env -u DISPLAY $(BUILD_DIR)/bin/riser render presets/riser-non-ideal.toml --until 3 --every 0.02 \
-	  --frames $(BUILD_DIR)/demo/riser-non-ideal/frames --movie $(BUILD_DIR)/demo/riser-non-ideal/clusters.mp4
-	@echo "demo: the cluster movie is $(BUILD_DIR)/demo/riser-non-ideal/clusters.mp4 (frames in $(BUILD_DIR)/demo/riser-non-ideal/frames)"
+	@env -u DISPLAY $(BUILD_DIR)/bin/riser render presets/riser-dense-non-ideal.toml --until 4 --every 0.02 \
+	  --zoom-at auto --frames $(BUILD_DIR)/demo/riser-dense-non-ideal/frames \
+	  --movie $(BUILD_DIR)/demo/riser-dense-non-ideal/falling-wall-clusters.mp4
+	@echo "demo: the movie of clusters falling along the walls is $(BUILD_DIR)/demo/riser-dense-non-ideal/falling-wall-clusters.mp4 (frames in $(BUILD_DIR)/demo/riser-dense-non-ideal/frames)"
 
 # The default suite: everything except the long physics validations (label `long`; the
 # stress suite runs short), then the threaded parts under ThreadSanitizer, the engine and

@@ -1,47 +1,56 @@
 #!/usr/bin/env bash
-# Regenerates the figures of docs/validation.md from the runs' output directories.
-# Usage: docs/scripts/validation_figures.sh RUNS_DIR   (RUNS_DIR/riser-non-ideal, ...)
-# The runs: for p in riser-non-ideal riser-ideal riser-ideal-particles-non-ideal-walls \
-#   riser-non-ideal-lift riser-non-ideal-7.5 riser-non-ideal-10; do
-#   build/bin/riser run presets/$p.toml --out RUNS_DIR/$p -q \
-#     --set output.particles_interval=0.5 --set output.gas_interval=0.5; done
+# Regenerates the figures of docs/validation.md from a study directory made by
+# docs/scripts/run_study.sh docs/scripts/paper-study.txt STUDY_DIR. A figure whose runs
+# are missing is skipped. Seeds of one case carry one label and are drawn as their mean.
+# Usage: docs/scripts/validation_figures.sh STUDY_DIR
 set -euo pipefail
-runs=${1:?usage: $0 RUNS_DIR}
+runs=${1:?usage: $0 STUDY_DIR}
 here=$(cd "$(dirname "$0")/../.." && pwd)
 riser="env -u DISPLAY $here/build/bin/riser"
 fig=$here/docs/figures
 mkdir -p "$fig"
-have() { for r in "$@"; do [ -f "$runs/$r/profile_0.200m.csv" ] || return 1; done; }
+have() { for r in "$@"; do [ -f "$runs/$r/summary.json" ] || return 1; done; }
+at() { for r in "$@"; do echo "$runs/$r"; done; }
 
-if have riser-non-ideal riser-ideal riser-ideal-particles-non-ideal-walls; then
-  $riser plot profile "$runs/riser-non-ideal" "$runs/riser-ideal" "$runs/riser-ideal-particles-non-ideal-walls" \
-    --label "non-ideal (e = 0.94, mu = 0.28)" --label "ideal (e = 1, mu = 0)" --label "ideal particles, non-ideal walls" \
-    --title "Solids fraction at 0.2 m, averaged over 10-20 s (cf. the paper's Fig. 2)" -o "$fig/fig2-profiles-collisions.png"
-  $riser plot axial "$runs/riser-non-ideal" "$runs/riser-ideal" "$runs/riser-ideal-particles-non-ideal-walls" \
-    --label "non-ideal" --label "ideal" --label "ideal particles, non-ideal walls" \
-    --title "Axial solids profile, averaged over 10-20 s" -o "$fig/axial-collisions.png"
-  $riser plot timeseries "$runs/riser-non-ideal" "$runs/riser-ideal" "$runs/riser-ideal-particles-non-ideal-walls" \
-    --label "non-ideal" --label "ideal" --label "ideal particles, non-ideal walls" --right none \
-    --title "Solids hold-up (kg per m of slab depth)" -o "$fig/holdup-collisions.png"
-  $riser plot timeseries "$runs/riser-non-ideal" "$runs/riser-ideal" "$runs/riser-ideal-particles-non-ideal-walls" \
-    --label "non-ideal" --label "ideal" --label "ideal particles, non-ideal walls" --left pressure_drop_pa --right none \
-    --title "Pressure drop between 0.1 and 1.9 m (Pa)" -o "$fig/pressure-collisions.png"
+if have non-ideal-s1 non-ideal-s2 ideal-s1 ideal-s2 ideal-particles-non-ideal-walls; then
+  cases=(non-ideal-s1 non-ideal-s2 ideal-s1 ideal-s2 ideal-particles-non-ideal-walls)
+  labels=(--label "non-ideal (e = 0.94, mu = 0.28)" "non-ideal (e = 0.94, mu = 0.28)" "ideal (e = 1, mu = 0)"
+          "ideal (e = 1, mu = 0)" "ideal particles, non-ideal walls")
+  for h in 0.2 1.8; do
+    $riser plot profile $(at "${cases[@]}") "${labels[@]}" --height $h --quantity solids_fraction \
+      --title "Solids fraction at $h m from the particle centres, 10-20 s (cf. the paper's Fig. 2)" \
+      -o "$fig/fig2-profiles-collisions-$h.png"
+  done
+  $riser plot axial $(at "${cases[@]}") "${labels[@]}" --title "Axial solids profile, 10-20 s" \
+    -o "$fig/axial-collisions.png"
+  $riser plot histogram $(at non-ideal-s1 non-ideal-s2 ideal-s1 ideal-s2) "${labels[@]:0:5}" \
+    --title "Vertical velocity of clusters touching a wall, 10-20 s" -o "$fig/wall-clusters-collisions.png"
 fi
-if have riser-non-ideal riser-non-ideal-7.5 riser-non-ideal-10; then
-  $riser plot profile "$runs/riser-non-ideal" "$runs/riser-non-ideal-7.5" "$runs/riser-non-ideal-10" \
-    --label "5 m/s" --label "7.5 m/s" --label "10 m/s" \
-    --title "Non-ideal collisions: solids fraction at 0.2 m (cf. the paper's Fig. 3)" -o "$fig/fig3-profiles-velocity.png"
-  $riser plot axial "$runs/riser-non-ideal" "$runs/riser-non-ideal-7.5" "$runs/riser-non-ideal-10" \
-    --label "5 m/s" --label "7.5 m/s" --label "10 m/s" --title "Axial solids profile" -o "$fig/axial-velocity.png"
+if have non-ideal-s1 non-ideal-s2 u7.5 u10; then
+  $riser plot profile $(at non-ideal-s1 non-ideal-s2 u7.5 u10) --label "5 m/s" "5 m/s" "7.5 m/s" "10 m/s" \
+    --quantity solids_fraction --title "Non-ideal collisions: solids fraction at 0.2 m (cf. the paper's Fig. 3)" \
+    -o "$fig/fig3-profiles-velocity.png"
+  $riser plot axial $(at non-ideal-s1 non-ideal-s2 u7.5 u10) --label "5 m/s" "5 m/s" "7.5 m/s" "10 m/s" \
+    --title "Axial solids profile" -o "$fig/axial-velocity.png"
 fi
-if have riser-non-ideal riser-non-ideal-lift; then
-  $riser plot profile "$runs/riser-non-ideal" "$runs/riser-non-ideal-lift" --label "without lift" \
-    --label "with shear and Magnus lift and fluid torque" \
-    --title "Non-ideal collisions at 5 m/s: solids fraction at 0.2 m (cf. the paper's Fig. 4)" -o "$fig/fig4-profiles-lift.png"
+if have non-ideal-s1 non-ideal-s2 lift; then
+  $riser plot profile $(at non-ideal-s1 non-ideal-s2 lift) --label "without lift" "without lift" \
+    "with shear and Magnus lift and fluid torque" --quantity solids_fraction --height 1.8 \
+    --title "Non-ideal collisions at 5 m/s: solids fraction at 1.8 m (cf. the paper's Fig. 4)" \
+    -o "$fig/fig4-profiles-lift.png"
 fi
-for r in riser-non-ideal riser-ideal; do
+if have non-ideal-g100 ideal-g100; then
+  $riser plot profile $(at non-ideal-g100 ideal-g100) --label "non-ideal, 100 kg/m^2 s" "ideal, 100 kg/m^2 s" \
+    --quantity solids_fraction --height 1.0 --title "Four times the paper's flux: solids fraction at 1.0 m, 10-20 s" \
+    -o "$fig/dense-profiles-1.0.png"
+  $riser plot histogram $(at non-ideal-g100 ideal-g100) --label "non-ideal, 100 kg/m^2 s" "ideal, 100 kg/m^2 s" \
+    --title "Four times the paper's flux: vertical velocity of wall clusters" -o "$fig/dense-wall-clusters.png"
+  for r in non-ideal-g100 ideal-g100; do
+    $riser plot snapshot "$runs/$r" --index 40 --size 1280x720 --zoom-at 1.0 -o "$fig/fig1-snapshot-$r.png"
+  done
+fi
+for r in non-ideal-s1 ideal-s1; do
   [ -f "$runs/$r/particles_00040.csv" ] || continue
-  $riser plot snapshot "$runs/$r" --index 40 --size 1280x720 -o "$fig/fig1-snapshot-$r.png"
-  $riser plot snapshot "$runs/$r" --index 40 --size 1280x720 --zoom-at 1.8 -o "$fig/fig1-snapshot-$r-top.png"
+  $riser plot snapshot "$runs/$r" --index 40 --size 1280x720 --zoom-at 1.8 -o "$fig/fig1-snapshot-$r.png"
 done
 echo "figures in $fig"
