@@ -8,7 +8,9 @@
 #include <cstdint>
 #include <iterator>
 #include <numbers>
+#include <cstring>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "engine/gas_solver.hpp"
@@ -180,6 +182,43 @@ TEST(GasSolver, FreeSlipChannelKeepsThePlugFlowAndNoSlipDoesNot) {
 
 namespace riser {
 namespace {
+
+TEST(GasSolver, ARestoredStateItCannotStepIsRefusedWithTheFieldNamed) {
+  // A checkpoint whose gas density is zero somewhere would make a singular pressure
+  // operator at the first step; the restore refuses it instead, naming the field.
+  GasGridSpec grid;
+  grid.nx = 4;
+  grid.ny = 6;
+  grid.width_m = 0.02;
+  grid.height_m = 0.03;
+  grid.sides = {GasSide{K::no_slip}, GasSide{K::no_slip}, GasSide{K::no_slip}, GasSide{K::no_slip}};
+  const GasProperties air;
+  GasSolver saved(grid, air, GasSolverSettings{});
+  ByteWriter w;
+  saved.save(w);
+  const std::string good = w.bytes();
+  {
+    GasSolver restored(grid, air, GasSolverSettings{});
+    ByteReader r(good);
+    EXPECT_NO_THROW(restored.restore(r));
+  }
+  // The density field is the first to hold the air's density (the pressure, before it,
+  // holds pascals): overwrite its first value.
+  const double rho = air.density(), zero = 0.0;
+  std::string bad = good;
+  const std::size_t at = bad.find(std::string(reinterpret_cast<const char*>(&rho), sizeof rho));
+  ASSERT_NE(at, std::string::npos);
+  std::memcpy(bad.data() + at, &zero, sizeof zero);
+  GasSolver restored(grid, air, GasSolverSettings{});
+  ByteReader r(bad);
+  try {
+    restored.restore(r);
+    FAIL() << "a zero density was restored";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("the gas density: it holds 0, outside (0, inf)"), std::string::npos)
+        << e.what();
+  }
+}
 
 TEST(GasSolver, SelectedUpwindValueEqualsTheBranchingOneBitForBit) {
   // Random fluxes and face neighbourhoods (smooth, extremal, flat), and the special cases:
