@@ -1,6 +1,7 @@
 #include "app/summary_command.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -81,7 +82,10 @@ std::string format_estimate(const EnsembleEstimate& e) {
   const double err = e.error();
   // As many decimals as the error needs: two significant digits of it.
   const int digits = err > 0.0 ? std::clamp(1 - static_cast<int>(std::floor(std::log10(err))), 0, 6) : 3;
-  return err > 0.0 ? fmt::format("{:.{}f} ± {:.{}f}", e.mean, digits, err, digits) : fmt::format("{:.{}g}", e.mean, 4);
+  if (err > 0.0) return fmt::format("{:.{}f} ± {:.{}f}", e.mean, digits, err, digits);
+  // A count (the wall clusters' samples) in full, not as 2.869e+04.
+  if (e.mean == std::floor(e.mean) && std::abs(e.mean) < 1e15) return fmt::format("{:.0f}", e.mean);
+  return fmt::format("{:.4g}", e.mean);
 }
 
 }  // namespace
