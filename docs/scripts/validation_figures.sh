@@ -40,9 +40,11 @@ if have non-ideal-s1 non-ideal-s2 lift; then
     -o "$fig/fig4-profiles-lift.png"
 fi
 if have non-ideal-g100 ideal-g100; then
-  $riser plot profile $(at non-ideal-g100 ideal-g100) --label "non-ideal, 100 kg/m^2 s" "ideal, 100 kg/m^2 s" \
-    --quantity solids_fraction --height 1.0 --title "Four times the paper's flux: solids fraction at 1.0 m, 10-20 s" \
-    -o "$fig/dense-profiles-1.0.png"
+  for h in 0.2 1.0; do
+    $riser plot profile $(at non-ideal-g100 ideal-g100) --label "non-ideal, 100 kg/m^2 s" "ideal, 100 kg/m^2 s" \
+      --quantity solids_fraction --height $h --title "Four times the paper's flux: solids fraction at $h m, 10-20 s" \
+      -o "$fig/dense-profiles-$h.png"
+  done
   $riser plot histogram $(at non-ideal-g100 ideal-g100) --label "non-ideal, 100 kg/m^2 s" "ideal, 100 kg/m^2 s" \
     --title "Four times the paper's flux: vertical velocity of wall clusters" -o "$fig/dense-wall-clusters.png"
   for r in non-ideal-g100 ideal-g100; do
