@@ -13,6 +13,16 @@
 namespace riser {
 namespace {
 
+// A 2 x 20 cm walled column of still air in 5 mm cells, under gravity.
+Scene gas_column() {
+  Scene s = test::walled_box(0.02, 0.2);
+  s.gas.enabled = true;
+  s.gas.cells_x = 4;
+  s.gas.cells_y = 40;
+  s.gravity_m_s2 = {0.0, -9.81};
+  return s;
+}
+
 TEST(Stability, AStateThatIsNotFiniteStopsTheStepAndSaysWhereAndWhen) {
   // Smooth collisions never read a spin, so a spin that is not a number survives the
   // flight unnoticed by the events: the check after the step finds it.
@@ -35,11 +45,7 @@ TEST(Stability, AnOverflowingSpeedStopsTheStepWithTheFastestParticleNamed) {
   // 1e254 m/s is finite, its square is not: the drag per unit slip is infinite and the
   // implicit exchange's weights are no numbers. The gas step cannot factorise its pressure
   // operator; the run stops there, as a step failure naming the particle.
-  Scene s = test::walled_box(0.02, 0.2);
-  s.gas.enabled = true;
-  s.gas.cells_x = 4;
-  s.gas.cells_y = 40;
-  s.gravity_m_s2 = {0.0, -9.81};
+  Scene s = gas_column();
   s.dt_s = 1e-4;
   s.particles.list.push_back({0.01, 0.1, 1e254, 0.0, 0.0});
   s.particles.list.push_back({0.005, 0.05, 0.0, 0.0, 0.0});
@@ -59,11 +65,7 @@ TEST(Stability, AnOverflowingSpeedStopsTheStepWithTheFastestParticleNamed) {
 TEST(Stability, TheDragNeedsNoLoadTimeLimit) {
   // The implicit drag is stable at any loading: only the gas's own explicit limit remains,
   // and a dt far beyond a particle's drag relaxation time is accepted.
-  Scene s = test::walled_box(0.02, 0.2);
-  s.gas.enabled = true;
-  s.gas.cells_x = 4;
-  s.gas.cells_y = 40;
-  s.gravity_m_s2 = {0.0, -9.81};
+  Scene s = gas_column();
   s.dt_s = 5e-3;  // far below the gas's limit in still air, far above no particle's tau
   EXPECT_TRUE(dt_limit_violations(s).empty());
   s.gas.inflow_velocity_m_s = 5.0;
