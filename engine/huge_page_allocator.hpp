@@ -5,7 +5,8 @@
 // Why: the event-driven engine reads its per-particle records in the order of events,
 // which is random in space. At 10^5 particles they span 16 MB, 4,000 pages of 4 KiB,
 // beyond what the TLB holds, so most reads also wait for a page walk. On 2 MiB pages the
-// same records are eight pages (docs/performance.md, "Sixteenth session").
+// same records are eight pages (docs/performance.md,
+// "Huge pages, and what did not move").
 //
 // An array of 512 KiB or more is rounded up to whole 2 MiB pages, aligned to them and
 // advised before anything touches it (the kernel decides at the first touch which pages

@@ -23,6 +23,16 @@ Scene gas_column() {
   return s;
 }
 
+// The message of the StepFailure the next step must throw ("" if it does not).
+std::string failure_of_next_step(Simulation& sim) {
+  try {
+    sim.step();
+  } catch (const StepFailure& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(Stability, AStateThatIsNotFiniteStopsTheStepAndSaysWhereAndWhen) {
   // Smooth collisions never read a spin, so a spin that is not a number survives the
   // flight unnoticed by the events: the check after the step finds it.
@@ -31,14 +41,10 @@ TEST(Stability, AStateThatIsNotFiniteStopsTheStepAndSaysWhereAndWhen) {
   s.particles.list.push_back({0.005, 0.005, 0.1, 0.0, std::numeric_limits<double>::quiet_NaN()});
   s.particles.list.push_back({0.002, 0.002, 0.0, 0.1, 0.0});
   Simulation sim(s);
-  try {
-    sim.step();
-    FAIL() << "the step should have stopped";
-  } catch (const StepFailure& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("went unstable at t = 0.001 s"), std::string::npos) << what;
-    EXPECT_NE(what.find("particle 0 has position"), std::string::npos) << what;
-  }
+  const std::string what = failure_of_next_step(sim);
+  ASSERT_FALSE(what.empty()) << "the step should have stopped";
+  EXPECT_NE(what.find("went unstable at t = 0.001 s"), std::string::npos) << what;
+  EXPECT_NE(what.find("particle 0 has position"), std::string::npos) << what;
 }
 
 TEST(Stability, AnOverflowingSpeedStopsTheStepWithTheFastestParticleNamed) {
@@ -50,16 +56,12 @@ TEST(Stability, AnOverflowingSpeedStopsTheStepWithTheFastestParticleNamed) {
   s.particles.list.push_back({0.01, 0.1, 1e254, 0.0, 0.0});
   s.particles.list.push_back({0.005, 0.05, 0.0, 0.0, 0.0});
   Simulation sim(s);
-  try {
-    sim.step();
-    FAIL() << "the step should have stopped";
-  } catch (const StepFailure& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("the gas step failed at t = 0 s"), std::string::npos) << what;
-    EXPECT_NE(what.find("the fastest particle, 0, is at (0.01, 0.1) m with velocity (1e+254, "),
-              std::string::npos)
-        << what;
-  }
+  const std::string what = failure_of_next_step(sim);
+  ASSERT_FALSE(what.empty()) << "the step should have stopped";
+  EXPECT_NE(what.find("the gas step failed at t = 0 s"), std::string::npos) << what;
+  EXPECT_NE(what.find("the fastest particle, 0, is at (0.01, 0.1) m with velocity (1e+254, "),
+            std::string::npos)
+      << what;
 }
 
 TEST(Stability, TheDragNeedsNoLoadTimeLimit) {
