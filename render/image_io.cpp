@@ -1,5 +1,7 @@
 #include "render/image_io.hpp"
 
+#include <algorithm>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -63,6 +65,38 @@ double image_difference(vtkImageData* a, vtkImageData* b) {
   diff->SetImageData(b);
   diff->Update();
   return diff->GetThresholdedError();
+}
+
+PixelComparison compare_pixels(vtkImageData* a, vtkImageData* b, int tolerance_levels) {
+  int da[3], db[3];
+  a->GetDimensions(da);
+  b->GetDimensions(db);
+  const int comps = std::min(a->GetNumberOfScalarComponents(), 3);
+  PixelComparison result;
+  if (da[0] != db[0] || da[1] != db[1] || comps != std::min(b->GetNumberOfScalarComponents(), 3)) return result;
+  result.same_size = true;
+  const long n = static_cast<long>(da[0]) * da[1];
+  if (n == 0 || comps == 0) {
+    result.differing_fraction = result.mean_difference = 0.0;
+    return result;
+  }
+  const auto* pa = static_cast<const unsigned char*>(a->GetScalarPointer());
+  const auto* pb = static_cast<const unsigned char*>(b->GetScalarPointer());
+  const int stride_a = a->GetNumberOfScalarComponents(), stride_b = b->GetNumberOfScalarComponents();
+  long differing = 0;
+  double total = 0.0;
+  for (long k = 0; k < n; ++k) {
+    int worst = 0;
+    for (int c = 0; c < comps; ++c) {
+      const int d = std::abs(static_cast<int>(pa[k * stride_a + c]) - static_cast<int>(pb[k * stride_b + c]));
+      worst = std::max(worst, d);
+      total += d;
+    }
+    differing += worst > tolerance_levels;
+  }
+  result.differing_fraction = static_cast<double>(differing) / static_cast<double>(n);
+  result.mean_difference = total / static_cast<double>(n * comps);
+  return result;
 }
 
 double non_background_fraction(vtkImageData* image) {

@@ -23,6 +23,15 @@ vtkSmartPointer<vtkImageData> read_png(const std::filesystem::path& path);
 // the sizes differ.
 double image_difference(vtkImageData* a, vtkImageData* b);
 
+// A pixel-by-pixel comparison of two images of the same size, with no neighbour forgiven:
+// what the baseline tests require, so that a changed colour map or a missing layer fails.
+struct PixelComparison {
+  bool same_size = false;
+  double differing_fraction = 1.0;  // pixels with a channel more than the tolerance apart
+  double mean_difference = 255.0;   // colour levels, mean over every channel of every pixel
+};
+PixelComparison compare_pixels(vtkImageData* a, vtkImageData* b, int tolerance_levels);
+
 // Fraction of pixels that differ from the most common colour: 0 for a blank frame.
 double non_background_fraction(vtkImageData* image);
 

@@ -67,7 +67,8 @@ gtest_discover_tests(long_validations DISCOVERY_TIMEOUT 60 PROPERTIES LABELS lon
 if(RISER_BUILD_RENDER)
   add_executable(render_tests test_render.cpp)
   target_link_libraries(render_tests PRIVATE riser_render riser_osmesa riser_options GTest::gtest_main)
-  target_compile_definitions(render_tests PRIVATE RISER_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+  target_compile_definitions(render_tests PRIVATE RISER_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"
+                                                  RISER_BASELINE_CANDIDATES_DIR="${CMAKE_CURRENT_BINARY_DIR}/baseline-candidates")
   vtk_module_autoinit(TARGETS render_tests MODULES ${RISER_VTK_LIBRARIES})
   gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS render)
 endif()
@@ -84,7 +85,8 @@ if(RISER_BUILD_GUI)
   target_link_libraries(gui_tests PRIVATE riser_render riser_engine riser_options fmt::fmt GTest::gtest
                                           Qt6::Widgets Qt6::Charts Qt6::Test)
   target_compile_definitions(gui_tests PRIVATE RISER_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets"
-                                               RISER_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+                                               RISER_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"
+                                               RISER_BASELINE_CANDIDATES_DIR="${CMAKE_CURRENT_BINARY_DIR}/baseline-candidates")
   vtk_module_autoinit(TARGETS gui_tests MODULES ${RISER_VTK_LIBRARIES})
   add_test(NAME gui_tests COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:gui_tests>)
   # Two xvfb-run -a started at once can pick the same display and one fails to start.

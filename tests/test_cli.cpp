@@ -303,8 +303,16 @@ TEST(Cli, ResumedRunMatchesTheUninterruptedOne) {
   const auto r = riser("run --resume " + (part / "checkpoint.rck").string() + " --until 0.1 --threads 3");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("resumed at t = 0.05 s"), std::string::npos) << r.output;
-  for (const char* f : {"particles.csv", "timeseries.csv", "gas.csv", "profile_0.200m.csv", "clusters.csv"})
-    EXPECT_EQ(slurp_file(whole / f), slurp_file(part / f)) << f;
+  for (const char* f : {"particles.csv", "timeseries.csv", "gas.csv", "profile_0.200m.csv", "clusters.csv"}) {
+    // Both runs must have written it: two missing files would compare equal.
+    ASSERT_TRUE(fs::exists(whole / f) && fs::exists(part / f)) << f;
+    const std::string expected = slurp_file(whole / f);
+    // The section has formed no wall cluster by 0.1 s: clusters.csv is its header alone.
+    if (std::string_view(f) != "clusters.csv") {
+      EXPECT_GT(std::count(expected.begin(), expected.end(), '\n'), 1) << f << " has no rows";
+    }
+    EXPECT_EQ(expected, slurp_file(part / f)) << f;
+  }
 }
 
 TEST(Cli, InterruptWritesACheckpointThatResumes) {

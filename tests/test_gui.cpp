@@ -20,6 +20,7 @@
 #include "app/gui/live_plots.hpp"
 #include "app/gui/main_window.hpp"
 #include "engine/scene_loader.hpp"
+#include "image_baseline.hpp"
 #include "render/image_io.hpp"
 
 namespace riser::gui {
@@ -62,13 +63,7 @@ TEST(Gui, WindowPictureMatchesTheBaseline) {
   EXPECT_GT(render::non_background_fraction(render::read_png(window_png)), 0.3);
   const fs::path out = fs::temp_directory_path() / "riserlab_view.png";
   ASSERT_TRUE(w.view_image().save(QString::fromStdString(out.string())));
-  auto image = render::read_png(out);
-  const fs::path baseline = fs::path(RISER_RESOURCES_DIR) / "baselines" / "riserlab_view.png";
-  if (!fs::exists(baseline)) {
-    fs::copy_file(out, baseline);
-    FAIL() << "no baseline " << baseline << ": saved this window's picture there; look at it and commit it";
-  }
-  EXPECT_LE(render::image_difference(image, render::read_png(baseline)), 500.0) << "this run's picture: " << out;
+  EXPECT_TRUE(test::matches_baseline(render::read_png(out), "riserlab_view"));
 }
 
 TEST(Gui, ControlsReachTheEngineByTheNextStep) {
@@ -289,7 +284,8 @@ TEST(Gui, ClosingDuringARunStopsCleanly) {
   w->show();
   ASSERT_TRUE(w->open_preset("riser-section"));
   w->play();
-  process_until([&] { return w->runner()->status().steps > 10; }, 10s);
+  ASSERT_TRUE(process_until([&] { return w->runner()->status().steps > 10; }, 10s));
+  ASSERT_TRUE(w->runner()->status().running);
   const auto start = std::chrono::steady_clock::now();
   w->close();
   w.reset();

@@ -220,9 +220,14 @@ TEST(LiveRunner, StopTimeAndSnapshotsWhileRunning) {
 TEST(LiveRunner, ClosingDuringARunStopsCleanly) {
   auto runner = std::make_unique<LiveRunner>(mini_riser());
   runner->play();
-  std::this_thread::sleep_for(30ms);
-  runner.reset();  // the destructor stops the engine at the next step boundary
-  SUCCEED();
+  const RunnerStatus s = runner->wait_until(5, 10s);
+  ASSERT_GE(s.steps, 5u);
+  ASSERT_TRUE(runner->status().running) << "the engine must still be stepping when it is closed";
+  // The destructor stops the engine at the next step boundary: a step of the mini riser
+  // takes well under a millisecond, so a second is ample and a hang fails here.
+  const auto start = std::chrono::steady_clock::now();
+  runner.reset();
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 1s);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -23,6 +24,7 @@
 #include "render/osmesa_window.hpp"
 #include "render/paraview_export.hpp"
 #include "render/riser_view.hpp"
+#include "image_baseline.hpp"
 #include "render_test_scenes.hpp"
 
 namespace riser::render {
@@ -30,42 +32,64 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kBaselines = fs::path(RISER_RESOURCES_DIR) / "baselines";
-
 fs::path output_dir() {
   const fs::path d = fs::temp_directory_path() / "riser_render_tests";
   fs::create_directories(d);
   return d;
 }
 
-// Compares with the committed baseline; a missing baseline is written (to be reviewed and
-// committed) and the test fails.
-void expect_matches_baseline(vtkImageData* image, const std::string& name, double threshold) {
-  const fs::path baseline = kBaselines / (name + ".png");
-  const fs::path actual = output_dir() / (name + ".png");
-  write_png(actual, image);
-  if (!fs::exists(baseline)) {
-    fs::create_directories(kBaselines);
-    write_png(baseline, image);
-    FAIL() << "no baseline " << baseline << ": saved this image there; look at it and commit it";
-  }
-  const double error = image_difference(image, read_png(baseline));
-  EXPECT_LE(error, threshold) << name << ": differs from " << baseline << "; this run's image is " << actual;
+TEST(Render, DrawsWithNoDisplayAtAll) {
+  // Whatever the environment the test was started in: with DISPLAY gone from this very
+  // process, OSMesa still draws (no X connection is tried).
+  ::unsetenv("DISPLAY");
+  ASSERT_EQ(std::getenv("DISPLAY"), nullptr);
+  OsmesaWindow window(160, 90);
+  RiserView view(window.window());
+  view.show(test::synthetic_riser(200));
+  window.window()->Render();
+  EXPECT_GT(non_background_fraction(capture(window.window())), 0.2);
 }
 
-TEST(Render, DisplayIsNotNeeded) { EXPECT_EQ(std::getenv("DISPLAY"), nullptr); }
-
-TEST(Render, RiserStripAndZoomMatchTheBaseline) {
+vtkSmartPointer<vtkImageData> draw_riser_strip(const Snapshot& s) {
   OsmesaWindow window(640, 360);
   RiserView view(window.window());
   ViewOptions o;
   o.zoom_center = 0.5;
   view.set_options(o);
-  view.show(test::synthetic_riser());
+  view.show(s);
   window.window()->Render();
-  auto image = capture(window.window());
+  return capture(window.window());
+}
+
+TEST(Render, RiserStripAndZoomMatchTheBaseline) {
+  auto image = draw_riser_strip(test::synthetic_riser());
   EXPECT_GT(non_background_fraction(image), 0.2);
-  expect_matches_baseline(image, "riser_view_solids", 500.0);
+  EXPECT_TRUE(test::matches_baseline(image, "riser_view_solids"));
+}
+
+TEST(Render, TheBaselineCheckCatchesAMissingLayerAndAShiftedColourMap) {
+  // The comparison is only worth its tolerance if it fails on the mistakes it guards
+  // against: the same picture without its particles, with its gas field a little brighter,
+  // or with every colour 20 levels off.
+  const auto baseline = read_png(test::baseline_path("riser_view_solids"));
+  auto fails = [&](vtkImageData* image) {
+    return !test::within_baseline_tolerance(compare_pixels(image, baseline, test::kBaselineToleranceLevels));
+  };
+  ASSERT_FALSE(fails(draw_riser_strip(test::synthetic_riser())));
+  Snapshot no_particles = test::synthetic_riser();
+  for (auto* v : {&no_particles.x, &no_particles.y, &no_particles.vx, &no_particles.vy, &no_particles.omega,
+                  &no_particles.radius})
+    v->clear();
+  no_particles.id.clear();
+  EXPECT_TRUE(fails(draw_riser_strip(no_particles))) << "the particle layer is missing";
+  Snapshot denser = test::synthetic_riser();
+  for (double& f : denser.gas.solids_fraction) f *= 1.3;  // the colour map's range is fixed
+  EXPECT_TRUE(fails(draw_riser_strip(denser))) << "the solids fraction drawn 30 % higher";
+  auto shifted = draw_riser_strip(test::synthetic_riser());
+  auto* px = static_cast<unsigned char*>(shifted->GetScalarPointer());
+  const long n = static_cast<long>(shifted->GetNumberOfPoints()) * shifted->GetNumberOfScalarComponents();
+  for (long k = 0; k < n; k += shifted->GetNumberOfScalarComponents()) px[k] = static_cast<unsigned char>(std::min(255, px[k] + 20));
+  EXPECT_TRUE(fails(shifted)) << "the red channel 20 levels up";
 }
 
 TEST(Render, PipelineWritesFramesThatAreNotBlank) {
@@ -198,7 +222,7 @@ TEST(Render, ProfileChartMatchesTheBaseline) {
   }
   auto image = chart_image(window.window(), spec);
   EXPECT_GT(non_background_fraction(image), 0.02);
-  expect_matches_baseline(image, "profile_chart", 500.0);
+  EXPECT_TRUE(test::matches_baseline(image, "profile_chart"));
 }
 
 TEST(ParaView, ParticlesAndGasReadBackWithTheirArrays) {
