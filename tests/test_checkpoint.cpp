@@ -1,6 +1,8 @@
 // Checkpoints: a run saved and restored continues bit for bit; damaged files are refused.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <filesystem>
 #include <fstream>
 
@@ -78,6 +80,34 @@ TEST(Checkpoint, TheEventCapContinuesUnlessTheSceneNamesOne) {
 }
 
 TEST(Checkpoint, ParticleArraysMustAgreeInLength) {
+  // The x array saved one element short, everything after it intact: the reader names the
+  // arrays instead of pairing one bead's x with another's velocity.
+  Scene s = test::periodic_box(0.01, 0.01);
+  test::random_gas(s, 0.1, 0.01);
+  Simulation sim(s);
+  ByteWriter w;
+  sim.save(w);
+  std::string bytes = w.bytes();
+  const std::string tag = std::string("\x0a\0\0\0\0\0\0\0", 8) + "simulation";  // put_string: length, then text
+  const std::size_t at = bytes.find(tag);
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t count_at = at + tag.size() + 8 + 8;  // after the cell size and the event cap
+  std::uint64_t n = 0;
+  std::memcpy(&n, bytes.data() + count_at, 8);
+  ASSERT_EQ(n, sim.particles().size());
+  const std::uint64_t shorter = n - 1;
+  std::memcpy(bytes.data() + count_at, &shorter, 8);
+  bytes.erase(count_at + 8 + 8 * shorter, 8);
+  ByteReader r(bytes);
+  try {
+    Simulation resumed(s, r);
+    FAIL() << "a checkpoint with arrays of different lengths was accepted";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("differ in length"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Checkpoint, ATruncatedCheckpointIsRefusedWhereverItIsCut) {
   Scene s = test::periodic_box(0.01, 0.01);
   test::random_gas(s, 0.1, 0.01);
   Simulation sim(s);

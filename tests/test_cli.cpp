@@ -3,7 +3,9 @@
 
 #include <array>
 #include <cstdio>
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <fstream>
 #include <sstream>
 #include <algorithm>
@@ -270,15 +272,23 @@ TEST(Cli, SteadyFedRiserPassesItsFeedThroughTheOutlet) {
   const auto col = std::find(names.begin(), names.end(), "mass_flux_out_kg_m2_s") - names.begin();
   const auto tcol = std::find(names.begin(), names.end(), "time_s") - names.begin();
   int checked = 0;
+  double sum = 0.0;
   while (std::getline(ts, line)) {
     std::vector<double> v;
     std::stringstream ls(line);
     for (std::string c; std::getline(ls, c, ',');) v.push_back(std::stod(c));
     if (v[tcol] < 0.25) continue;
     EXPECT_NEAR(v[col], 25.0, 0.25 * 25.0) << line;
+    sum += v[col];
     ++checked;
   }
-  EXPECT_GE(checked, 3);
+  ASSERT_GE(checked, 3);
+  // Over the whole window the count is larger and the bound tighter: three standard
+  // deviations of the Poisson noise on the particles expected through the outlet (the
+  // 2-D riser's mass flux is per area of the 2 cm x 1 diameter slab).
+  const double bead_kg = 2620.0 * std::numbers::pi / 6.0 * std::pow(5e-4, 3);
+  const double expected_count = 25.0 * 0.02 * 5e-4 * 0.1 * checked / bead_kg;
+  EXPECT_NEAR(sum / checked, 25.0, 25.0 * 3.0 / std::sqrt(expected_count)) << expected_count << " particles expected";
 }
 
 std::string slurp_file(const fs::path& p) {

@@ -117,6 +117,7 @@ TEST_P(AgainstReference, SameTrajectoriesAsAllPairsCode) {
     EXPECT_NEAR(dx, 0.0, tol) << r;
     EXPECT_NEAR(dy, 0.0, tol) << r;
     EXPECT_NEAR(q.vx[i], ref.vx[r], 1e-9) << r;
+    EXPECT_NEAR(q.vy[i], ref.vy[r], 1e-9) << r;
     EXPECT_NEAR(q.omega[i], ref.omega[r], 1e-5) << r;
   }
 }
@@ -433,11 +434,26 @@ TEST(EventDriver, TcModelEndsTheBurstAndCountsIt) {
 }
 
 TEST(EventDriver, NormalSpeedRemedyMakesSlowCollisionsElastic) {
-  Scene s = collapsing_triplet(CollapseModel::normal_speed, 30);
+  // Two head-on pairs of equal beads, e = 0.5, threshold 0.3 m/s: the pair closing at
+  // 0.2 m/s bounces elastically (the velocities swap), the one closing at 0.6 m/s loses
+  // to e (each leaves at 0.5 x 0.3 m/s). Each pair meets once in 5 ms and no wall.
+  Scene s = test::walled_box(0.01, 0.01);
+  s.particles.list = {{0.0045, 0.0025, 0.1, 0.0, 0.0}, {0.0055, 0.0025, -0.1, 0.0, 0.0},
+                      {0.0045, 0.0075, 0.3, 0.0, 0.0}, {0.0055, 0.0075, -0.3, 0.0, 0.0}};
+  s.particle_collision = {0.5, 0.0, 0.0};
+  s.remedy.model = CollapseModel::normal_speed;
   s.remedy.min_normal_speed_m_s = 0.3;
   Simulation sim(s);
-  sim.step();
-  EXPECT_GT(sim.event_counters().collapse_remedies, 0u);
+  for (int k = 0; k < 5; ++k) sim.step();
+  EXPECT_EQ(sim.event_counters().collisions_pp, 2u);
+  EXPECT_EQ(sim.event_counters().collapse_remedies, 1u);
+  const ParticleArrays& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const bool slow = p.id[i] < 2, left = p.id[i] % 2 == 0;
+    const double expected = (slow ? 0.1 : 0.15) * (left ? -1.0 : 1.0);
+    EXPECT_NEAR(p.vx[i], expected, 1e-12) << "particle " << p.id[i];
+    EXPECT_NEAR(p.vy[i], 0.0, 1e-12);
+  }
 }
 
 // A collision that is already elastic and smooth is what the remedy would make it: left as

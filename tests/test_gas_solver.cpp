@@ -152,8 +152,13 @@ TEST(GasSolver, RiserInflowLeavesThroughThePressureOutlet) {
   double p_bottom = 0.0;
   for (int i = 0; i < grid.nx; ++i) p_bottom += gas.pressure()(i, 0) / grid.nx;
   const double head = rho * 9.81 * (grid.height_m - 0.5 * gas.dy());
-  EXPECT_GT(p_bottom - air.pressure_pa, head);          // friction adds to the head
-  EXPECT_LT(p_bottom - air.pressure_pa, head + 20.0);   // but little at this length
+  // What the walls add to the head (4.7 Pa) is small and bounded: a laminar boundary
+  // layer over 0.4 m at Re_L = 1.3e5 (Blasius) takes 0.5 Pa in shear and 1.4 Pa in the
+  // core's acceleration by its displacement thickness (1.9 mm a wall), 2 Pa together; the
+  // 10 mm cells resolve less of the layer, so the solver's excess must lie within that.
+  const double excess = p_bottom - air.pressure_pa - head;
+  EXPECT_GT(excess, 0.0) << "friction adds to the head";
+  EXPECT_LT(excess, 2.0) << "at most a resolved laminar boundary layer's loss";
 }
 
 TEST(GasSolver, FreeSlipChannelKeepsThePlugFlowAndNoSlipDoesNot) {
