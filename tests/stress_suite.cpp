@@ -107,11 +107,11 @@ class ReportWriter : public ::testing::Environment {
 };
 const auto* const kReportWriter = ::testing::AddGlobalTestEnvironment(new ReportWriter);
 
-// Runs `steps` steps of `scene`, checking the invariants after each. energy_bound: the
-// mechanical energy (kinetic + potential) may not grow (no gas, or still gas without
-// gravity; only where physics forbids growth and the scheme keeps it). may_stop: a StepFailure is
-// acceptable (a dt at the edge of stability), provided it explains itself.
-// A failed invariant ends the case (the rest would only repeat it).
+// Runs `steps` steps of `scene`, checking the invariants after each. energy_bound: no gas,
+// so the particles' energy may not grow beyond what the step's scheme and the walls allow
+// (StepEnergy below). may_stop: a StepFailure is acceptable (a dt at the edge of
+// stability), provided it explains itself. A failed invariant ends the case (the rest would
+// only repeat it).
 #define STRESS_CHECK(cond, message)        \
   if (!(cond)) {                           \
     ADD_FAILURE() << name << ": " << message; \
@@ -120,6 +120,33 @@ const auto* const kReportWriter = ::testing::AddGlobalTestEnvironment(new Report
     return res;                            \
   }
 
+// The energy the step keeps, and the most the walls may add to it. The step kicks every
+// velocity by g dt and then flies straight (MODEL.md 3), so E = kinetic + potential falls
+// by m |g|^2 dt^2 / 2 a particle per step in free flight and jumps at a bounce; the shadow
+// energy H = E + dt m (g . v) / 2 is exactly constant in free flight. Pair collisions
+// conserve momentum, so they change H by their loss of kinetic energy alone (<= 0). A wall
+// collision at time t1 within the step, impulse J, changes H by its loss plus
+// (g . J)(t1 - dt / 2), at most |g| dt |J| / 2 in either sign, and |J| <= 2 m s for a
+// particle whose kinetic energy (with spin) is m s^2 / 2: no particle can hold more than
+// the whole kinetic energy after the kick, which collisions never raise. So per step
+//   H_after - H_before <= |g| dt n_wall m_max s_max + round-off.
+struct StepEnergy {
+  static double shadow(const ParticleArrays& p, Vec2 g, double dt) {
+    const EnergyMomentum em = measure_energy_momentum(p);
+    return em.total_j() + potential_energy(p, g) + 0.5 * dt * (g.x * em.momentum.x + g.y * em.momentum.y);
+  }
+  // The largest increase of H the walls may give in the coming step.
+  static double wall_allowance(const ParticleArrays& p, Vec2 g, double dt, std::uint64_t wall_collisions) {
+    if (wall_collisions == 0 || p.size() == 0) return 0.0;
+    const EnergyMomentum em = measure_energy_momentum(p);
+    const double g2 = g.x * g.x + g.y * g.y;
+    const double kicked = em.total_j() + dt * (g.x * em.momentum.x + g.y * em.momentum.y) + 0.5 * em.mass_kg * g2 * dt * dt;
+    const auto [m_min, m_max] = std::minmax_element(p.mass.begin(), p.mass.end());
+    const double s_max = std::sqrt(2.0 * std::max(kicked, 0.0) / *m_min);
+    return std::sqrt(g2) * dt * static_cast<double>(wall_collisions) * *m_max * s_max;
+  }
+};
+
 CaseResult stress(const std::string& name, const Scene& scene, std::uint64_t steps, bool energy_bound, bool may_stop) {
   CaseResult res;
   res.name = name;
@@ -127,11 +154,12 @@ CaseResult stress(const std::string& name, const Scene& scene, std::uint64_t ste
   Simulation sim(scene);
   const double d = scene.particles.diameter_m;
   const std::size_t initial = sim.particles().size();
-  auto mechanical = [&] {
-    return measure_energy_momentum(sim.particles()).total_j() + potential_energy(sim.particles(), scene.gravity_m_s2);
-  };
-  double energy = mechanical();
+  const Vec2 g = scene.gravity_m_s2;
+  double energy = StepEnergy::shadow(sim.particles(), g, scene.dt_s);
   for (std::uint64_t k = 0; k < steps; ++k) {
+    const std::uint64_t wall_collisions_before = sim.event_counters().collisions_pw;
+    // Known only after the step: computed from the state before it, with the step's count.
+    const ParticleArrays before = energy_bound && (g.x != 0.0 || g.y != 0.0) ? sim.particles() : ParticleArrays{};
     try {
       sim.step();
     } catch (const StepFailure& e) {
@@ -155,11 +183,14 @@ CaseResult stress(const std::string& name, const Scene& scene, std::uint64_t ste
       for (double v : gas->pressure().values()) STRESS_CHECK(std::isfinite(v), "gas pressure, step " << k);
     }
     if (energy_bound) {
-      const double now = mechanical();
-      // Round-off of the sums: 1e-12 relative per step.
-      const double growth = (now - energy) / std::max(std::abs(energy), 1e-300);
+      const double now = StepEnergy::shadow(p, g, scene.dt_s);
+      const double allowed = StepEnergy::wall_allowance(before, g, scene.dt_s,
+                                                        sim.event_counters().collisions_pw - wall_collisions_before);
+      // Round-off of the sums: 1e-12 relative per step; growth is counted beyond what the
+      // walls may give.
+      const double growth = (now - energy - allowed) / std::max(std::abs(energy), 1e-300);
       res.worst_energy_growth = std::max(res.worst_energy_growth, growth);
-      STRESS_CHECK(growth <= 1e-12, "energy grew by " << growth << " at step " << k);
+      STRESS_CHECK(growth <= 1e-12, "energy grew by " << growth << " beyond the walls' allowance at step " << k);
       energy = now;
     }
   }
@@ -199,18 +230,18 @@ void settle_or_follow_the_advice(const std::string& name, Scene s, std::uint64_t
   // A cap of 2e5 events (a step of these beds needs about 1e3) ends a collapsing step
   // sooner than the default 1e6 + 2000 N would.
   s.engine.max_events_per_step = 200000;
-  CaseResult run = stress(name, s, steps, false, true);
+  CaseResult run = stress(name, s, steps, true, true);
   for (double tc = 1e-6; !run.stopped.empty() && tc <= 1e-4 * (1 + 1e-9); tc *= 10.0) {
     EXPECT_NE(run.stopped.find("raise collision.tc"), std::string::npos) << run.stopped;
     s.remedy.tc_s = tc;
-    run = stress(fmt::format("{}, tc = {:g} s", name, tc), s, steps, false, tc < 1e-4);
+    run = stress(fmt::format("{}, tc = {:g} s", name, tc), s, steps, true, tc < 1e-4);
   }
   EXPECT_TRUE(run.stopped.empty()) << name << ": no tc up to 1e-4 s settles it";
 }
 
 TEST_P(StressCollisions, WalledBoxUnderGravity) {
-  // Under gravity the kick-drift step's energy oscillates by O(g v dt), so only the other
-  // invariants are asserted; the particles settle into a bed.
+  // Under gravity the kick-drift step's energy E jumps at a bounce; its shadow energy is
+  // bounded (StepEnergy); the particles settle into a bed.
   const auto [e, mu] = GetParam();
   Scene s = test::walled_box(0.01, 0.01);
   test::random_gas(s, 0.3, 0.05);
