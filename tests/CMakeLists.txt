@@ -68,7 +68,10 @@ if(RISER_BUILD_RENDER)
   add_executable(render_tests test_render.cpp)
   target_link_libraries(render_tests PRIVATE riser_render riser_osmesa riser_options GTest::gtest_main)
   target_compile_definitions(render_tests PRIVATE RISER_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"
-                                                  RISER_BASELINE_CANDIDATES_DIR="${CMAKE_CURRENT_BINARY_DIR}/baseline-candidates")
+                                                  RISER_BASELINE_CANDIDATES_DIR="${CMAKE_CURRENT_BINARY_DIR}/baseline-candidates"
+                                                  RISER_CLI="$<TARGET_FILE:riser>"
+                                                  RISER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  add_dependencies(render_tests riser)
   vtk_module_autoinit(TARGETS render_tests MODULES ${RISER_VTK_LIBRARIES})
   gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS render)
 endif()

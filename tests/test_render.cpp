@@ -7,6 +7,12 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <vector>
+#include <string>
+#include <cstdio>
+#include <sstream>
+#include <fstream>
+#include <map>
 
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkCellData.h>
@@ -254,6 +260,127 @@ TEST(ParaView, ParticlesAndGasReadBackWithTheirArrays) {
   ASSERT_NE(solids, nullptr);
   EXPECT_EQ(solids->GetComponent(8 * 10 + 3, 0), s.gas.solids_fraction[8 * 10 + 3]);  // row 10, column 3
   for (const char* a : {"gas_velocity", "pressure", "vorticity"}) EXPECT_NE(g->GetCellData()->GetArray(a), nullptr) << a;
+}
+
+// --- ParaView output through the CLI: a run and a resumed one, read back with VTK's own
+// readers and checked against the run's CSV snapshots of the same instants.
+
+struct PvdEntry {
+  double time_s;
+  std::string file;
+};
+
+std::vector<PvdEntry> read_pvd(const fs::path& pvd) {
+  std::ifstream in(pvd);
+  std::vector<PvdEntry> out;
+  for (std::string line; std::getline(in, line);) {
+    const auto t = line.find("timestep=\""), f = line.find("file=\"");
+    if (t == std::string::npos || f == std::string::npos) continue;
+    out.push_back({std::stod(line.substr(t + 10)), line.substr(f + 6, line.find('"', f + 6) - f - 6)});
+  }
+  return out;
+}
+
+// The rows of a CSV snapshot (after its "# t = " line and its header), as numbers.
+std::vector<std::vector<double>> read_csv_rows(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  std::getline(in, line);  // # t = ...
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) row.push_back(std::stod(c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+int run_cli(const std::string& args) {
+  const std::string cmd = std::string(RISER_CLI) + " " + args + " > /dev/null 2>&1";
+  return std::system(cmd.c_str());
+}
+
+void expect_matches_csv_snapshots(const fs::path& dir, std::size_t k, double time_s) {
+  SCOPED_TRACE(dir.string() + ", snapshot " + std::to_string(k));
+  char index[16];
+  std::snprintf(index, sizeof index, "%05zu", k);
+  const auto particles = read_csv_rows(dir / (std::string("particles_") + index + ".csv"));  // id,x,y,vx,vy,omega
+  vtkNew<vtkXMLPolyDataReader> pr;
+  pr->SetFileName((dir / (std::string("particles_") + index + ".vtp")).c_str());
+  pr->Update();
+  vtkPolyData* p = pr->GetOutput();
+  ASSERT_EQ(static_cast<std::size_t>(p->GetNumberOfPoints()), particles.size());
+  ASSERT_GT(particles.size(), 100u);
+  vtkDataArray* id = p->GetPointData()->GetArray("id");
+  vtkDataArray* velocity = p->GetPointData()->GetArray("velocity");
+  vtkDataArray* spin = p->GetPointData()->GetArray("spin");
+  ASSERT_TRUE(id && velocity && spin);
+  std::map<long, std::size_t> row_of;
+  for (std::size_t r = 0; r < particles.size(); ++r) row_of[std::lround(particles[r][0])] = r;
+  for (vtkIdType i = 0; i < p->GetNumberOfPoints(); ++i) {
+    const auto found = row_of.find(std::lround(id->GetComponent(i, 0)));
+    ASSERT_NE(found, row_of.end()) << "particle " << id->GetComponent(i, 0) << " is not in the CSV";
+    const std::vector<double>& row = particles[found->second];
+    EXPECT_EQ(p->GetPoint(i)[0], row[1]);
+    EXPECT_EQ(p->GetPoint(i)[1], row[2]);
+    EXPECT_EQ(velocity->GetComponent(i, 0), row[3]);
+    EXPECT_EQ(velocity->GetComponent(i, 1), row[4]);
+    EXPECT_EQ(spin->GetComponent(i, 0), row[5]);
+  }
+  const auto gas = read_csv_rows(dir / (std::string("gas_") + index + ".csv"));  // i,j,x,y,eps,u,v,p
+  vtkNew<vtkXMLImageDataReader> gr;
+  gr->SetFileName((dir / (std::string("gas_") + index + ".vti")).c_str());
+  gr->Update();
+  vtkImageData* g = gr->GetOutput();
+  ASSERT_EQ(static_cast<std::size_t>(g->GetNumberOfCells()), gas.size());
+  vtkDataArray* solids = g->GetCellData()->GetArray("solids_fraction");
+  vtkDataArray* u = g->GetCellData()->GetArray("gas_velocity");
+  vtkDataArray* pressure = g->GetCellData()->GetArray("pressure");
+  ASSERT_TRUE(solids && u && pressure);
+  double solids_sum = 0.0;
+  for (std::size_t c = 0; c < gas.size(); ++c) {
+    const auto cell = static_cast<vtkIdType>(c);  // both row by row from the bottom
+    EXPECT_EQ(solids->GetComponent(cell, 0), 1.0 - gas[c][4]) << "cell " << c;
+    EXPECT_EQ(u->GetComponent(cell, 0), gas[c][5]) << "cell " << c;
+    EXPECT_EQ(u->GetComponent(cell, 1), gas[c][6]) << "cell " << c;
+    // The .vti holds the pressure above the outlet's, the CSV the solver's own.
+    EXPECT_NEAR(pressure->GetComponent(cell, 0) - pressure->GetComponent(0, 0), gas[c][7] - gas[0][7], 1e-8);
+    solids_sum += solids->GetComponent(cell, 0);
+  }
+  EXPECT_GT(solids_sum, 0.0) << "the particles are in the gas field";
+  std::ifstream header(dir / (std::string("particles_") + index + ".csv"));
+  std::string first;
+  std::getline(header, first);
+  EXPECT_NEAR(std::stod(first.substr(first.find('=') + 1)), time_s, 1e-12) << first;
+}
+
+TEST(ParaView, ARunAndItsResumeWriteSeriesThatMatchTheCsvSnapshots) {
+  const fs::path whole = output_dir() / "cli_whole", part = output_dir() / "cli_part";
+  fs::remove_all(whole);
+  fs::remove_all(part);
+  const std::string scene = std::string(RISER_TEST_DATA_DIR) + "/mini-riser.toml";
+  const std::string every = " -q --set output.paraview_interval=0.005 --set output.particles_interval=0.005"
+                            " --set output.gas_interval=0.005";
+  ASSERT_EQ(run_cli("run " + scene + every + " --until 0.02 --out " + whole.string()), 0);
+  ASSERT_EQ(run_cli("run " + scene + every + " --until 0.01 --out " + part.string()), 0);
+  ASSERT_EQ(run_cli("run --resume " + (part / "checkpoint.rck").string() + " --until 0.02"), 0);
+  const std::vector<double> times{0.0, 0.005, 0.01, 0.015, 0.02};
+  for (const fs::path& dir : {whole, part}) {
+    for (const char* series : {"particles.pvd", "gas.pvd"}) {
+      const std::vector<PvdEntry> entries = read_pvd(dir / series);
+      ASSERT_EQ(entries.size(), times.size()) << dir / series << ": each instant once, the resume's too";
+      for (std::size_t k = 0; k < times.size(); ++k) {
+        EXPECT_NEAR(entries[k].time_s, times[k], 1e-12) << dir / series;
+        EXPECT_TRUE(fs::exists(dir / entries[k].file)) << entries[k].file;
+      }
+    }
+    for (std::size_t k = 0; k < times.size(); ++k) expect_matches_csv_snapshots(dir, k, times[k]);
+  }
+  // The resumed run continues exactly: its last files hold the uninterrupted run's values.
+  for (const char* f : {"particles_00004.csv", "gas_00004.csv"})
+    EXPECT_EQ(read_csv_rows(whole / f), read_csv_rows(part / f)) << f;
 }
 
 TEST(ParaView, ASeriesContinuesAfterAResume) {
