@@ -1,14 +1,16 @@
 // The riser executable as a user meets it: exit codes, messages, outputs.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
-#include <cmath>
-#include <filesystem>
-#include <numbers>
-#include <fstream>
-#include <sstream>
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
 #include <vector>
 #include <sys/wait.h>
 
@@ -181,9 +183,31 @@ TEST(Cli, LateralProfilesWithErrorBars) {
   const auto dir = temp_dir("profile");
   const auto r = riser("run " + std::string(RISER_TEST_DATA_DIR) + "/mini-riser.toml -q --out " + dir.string() +
                        " --set statistics.profile_heights=[0.02,0.05] --set statistics.average_from=0.004"
-                       " --set statistics.batches=4 --set statistics.interval=1e-4");
+                       " --set statistics.batches=4 --set statistics.interval=1e-4 --set output.gas_interval=1e-4");
   ASSERT_EQ(r.status, 0) << r.output;
-  for (const char* f : {"profile_0.020m.csv", "profile_0.050m.csv"}) {
+  // The same profile computed here from the gas snapshots of every step: the solids
+  // fraction 1 - eps of each column, linear between the rows of cell centres around the
+  // height (5 mm rows: 0.02 m and 0.05 m lie halfway between rows 3 and 4, 9 and 10),
+  // sampled at steps 41-200 (after t = 0.004 s), in 4 batches of 40 samples.
+  auto gas_eps = [&](int step) {
+    std::ifstream in(dir / fmt::format("gas_{:05d}.csv", step));
+    std::string line;
+    std::getline(in, line);
+    std::getline(in, line);  // i,j,x,y,eps,u,v,p
+    std::vector<double> eps;
+    while (std::getline(in, line)) {
+      int i = 0, j = 0;
+      double x = 0, y = 0, e = 0;
+      if (std::sscanf(line.c_str(), "%d,%d,%lf,%lf,%lf", &i, &j, &x, &y, &e) == 5) eps.push_back(e);
+    }
+    return eps;  // row by row from the bottom, 4 columns
+  };
+  std::vector<std::vector<double>> eps_by_step(201);
+  for (int step = 41; step <= 200; ++step) {
+    eps_by_step[step] = gas_eps(step);
+    ASSERT_EQ(eps_by_step[step].size(), 80u) << "gas snapshot of step " << step;
+  }
+  for (const auto& [f, lower_row] : {std::pair{"profile_0.020m.csv", 3}, std::pair{"profile_0.050m.csv", 9}}) {
     std::ifstream in(dir / f);
     ASSERT_TRUE(in) << f;
     std::string line;
@@ -191,15 +215,26 @@ TEST(Cli, LateralProfilesWithErrorBars) {
     EXPECT_NE(line.find("4 batches"), std::string::npos) << line;
     std::getline(in, line);
     EXPECT_EQ(line, "x_m,solids_fraction,standard_error");
-    int rows = 0;
-    for (; std::getline(in, line); ++rows) {
+    int column = 0;
+    for (; std::getline(in, line); ++column) {
       double x = 0, phi = -1, err = -1;
       ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &x, &phi, &err), 3) << line;
-      EXPECT_GE(phi, 0.0);
-      EXPECT_LT(phi, 0.5);
-      EXPECT_GE(err, 0.0);
+      EXPECT_NEAR(x, (column + 0.5) * 0.005, 1e-12);
+      std::vector<double> batch(4, 0.0);
+      for (int step = 41; step <= 200; ++step) {
+        const std::vector<double>& e = eps_by_step[step];
+        const double solids = 1.0 - 0.5 * (e[lower_row * 4 + column] + e[(lower_row + 1) * 4 + column]);
+        batch[(step - 41) / 40] += solids / 40.0;
+      }
+      const double mean = (batch[0] + batch[1] + batch[2] + batch[3]) / 4.0;
+      double var = 0.0;
+      for (double b : batch) var += (b - mean) * (b - mean);
+      const double error = std::sqrt(var / 3.0 / 4.0);
+      EXPECT_NEAR(phi, mean, 1e-12) << f << ", column " << column;
+      EXPECT_NEAR(err, error, 1e-9 * error + 1e-15) << f << ", column " << column;
+      EXPECT_GT(err, 0.0) << f << ", column " << column << ": the solids fraction varies in time";
     }
-    EXPECT_EQ(rows, 4);  // one per gas column
+    EXPECT_EQ(column, 4);  // one per gas column
   }
   for (const char* f : {"clusters.csv", "wall_cluster_velocities.csv", "axial_profile.csv"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
