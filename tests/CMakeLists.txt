@@ -27,6 +27,7 @@ add_executable(engine_tests
   test_stability.cpp
   test_void_fraction.cpp
   test_wall_impacts.cpp
+  test_live_parameters.cpp
 )
 target_link_libraries(engine_tests PRIVATE riser_engine riser_options GTest::gtest_main)
 target_compile_definitions(engine_tests PRIVATE RISER_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets"
