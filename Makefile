@@ -43,15 +43,16 @@ test-asan: deps
 	@cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS) -LE 'long|stress'
 
-# libFuzzer on scene files and checkpoints (clang, with ASan + UBSan): FUZZ_RUNS mutated
-# inputs each, seeded with the presets, the test scenes and a real checkpoint.
+# libFuzzer on scene files, --set overrides and checkpoints (clang, with ASan + UBSan):
+# FUZZ_RUNS mutated inputs each, seeded with the presets, the test scenes, the overrides the
+# docs use and a real checkpoint.
 FUZZ_DIR ?= $(BUILD_DIR)-fuzz
 FUZZ_RUNS ?= 20000
 test-fuzz: build
 	@CC=clang CXX=clang++ cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRISER_FUZZ=ON \
 	  -DRISER_WERROR=OFF -DRISER_BUILD_TESTS=OFF -DRISER_BUILD_RENDER=OFF -DRISER_BUILD_GUI=OFF \
 	  -DRISER_BUILD_BENCH=OFF > $(FUZZ_DIR).configure.log 2>&1 || (cat $(FUZZ_DIR).configure.log; exit 1)
-	@cmake --build $(FUZZ_DIR) -j $(JOBS) --target fuzz_scene fuzz_checkpoint
+	@cmake --build $(FUZZ_DIR) -j $(JOBS) --target fuzz_scene fuzz_overrides fuzz_checkpoint
 	@bash scripts/run-fuzzers.sh $(BUILD_DIR)/bin/riser $(FUZZ_DIR) $(FUZZ_RUNS)
 
 # The stress suite at 20 times the default length; writes the table of docs/stability.md.
