@@ -26,7 +26,7 @@ demo: build
 
 # The default suite: everything except the long physics validations (label `long`; the
 # stress suite runs short), then the threaded parts under ThreadSanitizer, the engine and
-# CLI under AddressSanitizer + UBSan, and the scene and checkpoint fuzzers.
+# CLI under AddressSanitizer + UBSan, and the scene, override and checkpoint fuzzers.
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -LE long
 	@$(MAKE) --no-print-directory test-tsan

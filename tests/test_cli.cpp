@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/run_recorder.hpp"
+#include "engine/scene_loader.hpp"
 
 namespace {
 
@@ -410,6 +411,43 @@ TEST(Cli, BadCheckpointsAreRefusedWithExit2) {
   EXPECT_NE(r.output.find("--until"), std::string::npos) << r.output;
 }
 
+TEST(Cli, EveryPresetRunsItsFirstStepsAndWritesItsOutputs) {
+  // What a user does first with each preset, for ten of its own steps: it loads, it steps,
+  // and its outputs agree with each other.
+  int presets = 0;
+  for (const auto& entry : fs::directory_iterator(RISER_PRESETS_DIR)) {
+    if (entry.path().extension() != ".toml") continue;
+    ++presets;
+    const std::string name = entry.path().stem().string();
+    SCOPED_TRACE(name);
+    const riser::Scene scene = riser::load_scene(entry.path());
+    const auto dir = temp_dir("preset_" + name);
+    const auto r = riser("run " + entry.path().string() + " -q --out " + dir.string() +
+                         fmt::format(" --until {:.17g}", 10 * scene.dt_s));
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::ifstream in(dir / "summary.json");
+    const auto j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["steps"].get<int>(), 10);
+    EXPECT_NEAR(j["sim_time_s"].get<double>(), 10 * scene.dt_s, 1e-9 * scene.dt_s);
+    const auto particles = j["particles"].get<std::size_t>();
+    EXPECT_GT(particles, 0u) << "a preset with nothing in it after ten steps";
+    std::ifstream csv(dir / "particles.csv");
+    std::string line;
+    std::size_t rows = 0;
+    std::getline(csv, line);
+    EXPECT_EQ(line, "id,x,y,vx,vy,omega");
+    while (std::getline(csv, line)) ++rows;
+    EXPECT_EQ(rows, particles) << "particles.csv against summary.json";
+    std::ifstream ts(dir / "timeseries.csv");
+    std::size_t ts_rows = 0;
+    while (std::getline(ts, line)) ++ts_rows;
+    EXPECT_GE(ts_rows, 2u) << "timeseries.csv: a header and the first row at least";
+    EXPECT_TRUE(fs::exists(dir / "checkpoint.rck"));
+    EXPECT_EQ(j.contains("gas"), scene.gas.enabled) << "a gas preset reports its gas, and only a gas preset";
+  }
+  EXPECT_GE(presets, 10);
+}
+
 #ifdef RISER_WITH_RENDER
 int ffprobe_frame_count(const fs::path& movie) {
   const std::string cmd = "ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames "
@@ -433,6 +471,18 @@ TEST(CliRender, FramesAndAMovieWithoutADisplay) {
   EXPECT_FALSE(fs::exists(dir / "frames" / "frame_00006.png"));
   EXPECT_EQ(ffprobe_frame_count(dir / "movie.mp4"), 6);
   EXPECT_FALSE(fs::exists(dir / "movie.partial.mp4"));
+}
+
+TEST(CliRender, TheDemoCommandFilmsItsPreset) {
+  // make demo's command (the Makefile) on its preset, for three frames instead of 201.
+  const auto dir = temp_dir("demo");
+  const auto r = shell("env -u DISPLAY " + std::string(RISER_CLI) + " render " + std::string(RISER_PRESETS_DIR) +
+                       "/riser-dense-non-ideal.toml --until 0.002 --every 0.001 --zoom-at auto --size 320x180"
+                       " --frames " + (dir / "frames").string() + " --movie " + (dir / "falling-wall-clusters.mp4").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (int k = 0; k < 3; ++k)
+    EXPECT_TRUE(fs::exists(dir / "frames" / ("frame_0000" + std::to_string(k) + ".png"))) << k;
+  EXPECT_EQ(ffprobe_frame_count(dir / "falling-wall-clusters.mp4"), 3);
 }
 
 TEST(CliRender, BadOptionsAreRefusedWithExit2) {
