@@ -90,7 +90,9 @@ if(RISER_BUILD_GUI)
                                           Qt6::Widgets Qt6::Charts Qt6::Test)
   target_compile_definitions(gui_tests PRIVATE RISER_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets"
                                                RISER_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"
-                                               RISER_BASELINE_CANDIDATES_DIR="${CMAKE_CURRENT_BINARY_DIR}/baseline-candidates")
+                                               RISER_BASELINE_CANDIDATES_DIR="${CMAKE_CURRENT_BINARY_DIR}/baseline-candidates"
+                                               RISERLAB_APP="$<TARGET_FILE:riserlab>")
+  add_dependencies(gui_tests riserlab)
   vtk_module_autoinit(TARGETS gui_tests MODULES ${RISER_VTK_LIBRARIES})
   add_test(NAME gui_tests COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:gui_tests>)
   # Two xvfb-run -a started at once can pick the same display and one fails to start.
@@ -99,11 +101,6 @@ if(RISER_BUILD_GUI)
   # on the two cores stretched one to 54 ms, past the 50 ms the app promises, while the
   # GUI waited for nothing of the engine's.
   set_tests_properties(gui_tests PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK xvfb RUN_SERIAL TRUE)
-  # The automation flags, as docs/user-guide.md uses them.
-  add_test(NAME riserlab_automation
-           COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:riserlab> --preset riser-section
-                   --run-for 0.05 --screenshot ${CMAKE_BINARY_DIR}/riserlab_automation.png --quit)
-  set_tests_properties(riserlab_automation PROPERTIES LABELS gui TIMEOUT 120 RESOURCE_LOCK xvfb)
 endif()
 
 # The stress suite (docs/stability.md): label stress, in the default run with few steps;

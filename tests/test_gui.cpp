@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <thread>
+
+#include <sys/wait.h>
 
 #include <QAbstractButton>
 #include <QApplication>
@@ -28,6 +31,17 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
+
+// The frames ffprobe counts in a movie (-1 if it cannot read it).
+int ffprobe_frame_count(const fs::path& movie) {
+  const std::string cmd = "ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames "
+                          "-of default=nokey=1:noprint_wrappers=1 " + movie.string();
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  int frames = -1;
+  if (pipe && std::fscanf(pipe, "%d", &frames) != 1) frames = -1;
+  if (pipe) ::pclose(pipe);
+  return frames;
+}
 
 // Lets the event loop run until `done` or the timeout.
 template <class F>
@@ -152,10 +166,60 @@ TEST(Gui, RecordAMovieOfTheRunningView) {
   w.play();
   process_until([] { return false; }, 1500ms);
   w.pause();
-  EXPECT_TRUE(w.stop_recording());
-  EXPECT_TRUE(fs::exists(movie));
-  EXPECT_GT(fs::file_size(movie), 1000u);
+  EXPECT_TRUE(w.stop_recording()) << w.last_error().toStdString();
+  ASSERT_TRUE(fs::exists(movie));
+  // Every frame drawn while recording is in the movie: 1.5 s of a 30 ms refresh is about
+  // 50; the software renderer under load draws fewer, never none.
+  EXPECT_GT(w.last_movie_frames(), 5);
+  EXPECT_EQ(ffprobe_frame_count(movie), w.last_movie_frames());
   EXPECT_FALSE(fs::exists(movie.string() + ".frames"));
+}
+
+TEST(Gui, AnErrorIsPrintedAndKeptNotShownInADialog) {
+  // This program's windows are not interactive (main): a bad preset fails at once, with the
+  // message kept for the test, instead of waiting for someone to close a dialog.
+  MainWindow w;
+  w.show();
+  EXPECT_FALSE(w.open_preset("no-such-preset"));
+  EXPECT_NE(w.last_error().indexOf("no preset 'no-such-preset'"), -1) << w.last_error().toStdString();
+}
+
+// The riserlab executable with the automation flags, as docs/user-guide.md uses them
+// (the display is this program's Xvfb).
+struct AppRun {
+  int status;
+  std::string output;
+};
+AppRun run_app(const std::string& args) {
+  const std::string cmd = std::string(RISERLAB_APP) + " " + args + " 2>&1";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (pipe && std::fgets(buf, sizeof buf, pipe)) out += buf;
+  const int raw = pipe ? ::pclose(pipe) : -1;
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
+}
+
+TEST(Gui, TheAutomationFlagsRunSaveThePictureAndQuit) {
+  const fs::path png = fs::temp_directory_path() / "riserlab_automation.png";
+  fs::remove(png);
+  const AppRun r = run_app("--preset riser-section --run-for 0.05 --size 1200x800 --screenshot " + png.string() + " --quit");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("wrote " + png.string()), std::string::npos) << r.output;
+  const auto image = render::read_png(png);
+  int dims[3];
+  image->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 1200);
+  EXPECT_EQ(dims[1], 800);
+  EXPECT_EQ(r.output.find("below what the window"), std::string::npos) << r.output;
+  // The window with its view, controls and plots: far from one flat colour.
+  EXPECT_GT(render::non_background_fraction(image), 0.3);
+}
+
+TEST(Gui, TheAutomationFlagsReportABadPresetAndExitWithoutADialog) {
+  const AppRun r = run_app("--preset no-such-preset --quit");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("riserlab: error: no preset 'no-such-preset'"), std::string::npos) << r.output;
 }
 
 TEST(Gui, DragAndWheelMoveAndZoomTheMagnifiedWindow) {
@@ -309,6 +373,8 @@ TEST(Gui, TheEventLoopKeepsUpWhileTheEngineRunsFlatOut) {
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
+  // Nobody can close a dialog here: an error must fail a test with its message, not hang it.
+  riser::gui::MainWindow::set_interactive_by_default(false);
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }

@@ -518,7 +518,9 @@ bool MainWindow::stop_recording() {
   bool ok = false;
   try {
     if (recorded_frames_ == 0) throw std::runtime_error("no frames were drawn while recording");
+    last_movie_frames_ = 0;
     render::encode_movie(*recording_dir_, 1000.0 / kRefreshMs, movie_file_.toStdString());
+    last_movie_frames_ = recorded_frames_;
     std::filesystem::remove_all(*recording_dir_);
     statusBar()->showMessage("movie saved: " + movie_file_, 5000);
     ok = true;
@@ -530,7 +532,8 @@ bool MainWindow::stop_recording() {
 }
 
 void MainWindow::show_error(const QString& what) {
-  if (QApplication::platformName() == "offscreen" || !isVisible()) {
+  last_error_ = what;
+  if (!interactive_ || QApplication::platformName() == "offscreen" || !isVisible()) {
     std::fprintf(stderr, "riserlab: error: %s\n", what.toStdString().c_str());
     return;
   }

@@ -63,6 +63,15 @@ class MainWindow : public QMainWindow {
   double worst_stall_ms() const { return worst_stall_ms_; }
   // Called when the run reaches its stop time (automation).
   std::function<void()> on_stopped;
+  // Interactive (the default): an error opens a dialog. Not interactive (automation and
+  // tests, where nobody can close a dialog): it is printed to stderr and kept.
+  void set_interactive(bool interactive) { interactive_ = interactive; }
+  // What windows made from now on start as (a test program makes them all not interactive).
+  static void set_interactive_by_default(bool interactive) { interactive_by_default_ = interactive; }
+  // The latest error shown or printed, empty if none.
+  const QString& last_error() const { return last_error_; }
+  // Frames in the movie the last stop_recording() wrote (0 if it failed).
+  int last_movie_frames() const { return last_movie_frames_; }
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -115,8 +124,11 @@ class MainWindow : public QMainWindow {
   QLabel* status_ = nullptr;
   // Recording.
   std::optional<std::filesystem::path> recording_dir_;
-  int recorded_frames_ = 0;
+  int recorded_frames_ = 0, last_movie_frames_ = 0;
   QString movie_file_;
+  inline static bool interactive_by_default_ = true;
+  bool interactive_ = interactive_by_default_;
+  QString last_error_;
   // Responsiveness.
   std::chrono::steady_clock::time_point last_tick_;
   double worst_stall_ms_ = 0.0;

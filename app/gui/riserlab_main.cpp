@@ -43,13 +43,24 @@ int main(int argc, char** argv) {
   const auto [w, h] = *window_size;
 
   riser::gui::MainWindow window;
+  // With the automation flags nobody is there to close a dialog: errors go to stderr, and
+  // a run that stops on one exits with status 1.
+  const bool automated = run_for > 0.0 || !screenshot.empty() || quit;
+  window.set_interactive(!automated);
   window.resize(w, h);
   window.show();
+  if (window.width() != w || window.height() != h)
+    std::fprintf(stderr, "riserlab: note: --size %dx%d is below what the window's controls need; it is %dx%d\n", w, h,
+                 window.width(), window.height());
   const bool opened = scene.empty() ? window.open_preset(preset, overrides) : window.open_scene(scene, overrides);
   if (!opened) return 2;
 
   int status = 0;
   auto finish = [&] {
+    if (!window.runner()->status().error.empty()) {
+      std::fprintf(stderr, "riserlab: error: the run stopped: %s\n", window.runner()->status().error.c_str());
+      status = 1;
+    }
     if (!screenshot.empty() && !window.save_picture(QString::fromStdString(screenshot))) status = 1;
     if (!screenshot.empty()) std::fprintf(stderr, "riserlab: wrote %s\n", screenshot.c_str());
     if (quit) qt.exit(status);
