@@ -24,11 +24,11 @@ demo: build
 	  --movie $(BUILD_DIR)/demo/riser-dense-non-ideal/falling-wall-clusters.mp4
 	@echo "demo: the movie of clusters falling along the walls is $(BUILD_DIR)/demo/riser-dense-non-ideal/falling-wall-clusters.mp4 (frames in $(BUILD_DIR)/demo/riser-dense-non-ideal/frames)"
 
-# The default suite: everything except the long physics validations (label `long`; the
-# stress suite runs short), then the threaded parts under ThreadSanitizer, the engine and
-# CLI under AddressSanitizer + UBSan, and the scene, override and checkpoint fuzzers.
+# The default suite: every ctest label, the long physics validations too (the stress suite
+# runs short), then the threaded parts under ThreadSanitizer, the engine and CLI under
+# AddressSanitizer + UBSan, and the scene, override and checkpoint fuzzers.
 test: build
-	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -LE long
+	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 	@$(MAKE) --no-print-directory test-tsan
 	@$(MAKE) --no-print-directory test-asan
 	@$(MAKE) --no-print-directory test-fuzz
