@@ -62,14 +62,18 @@ test-stress: build
 	  ctest --output-on-failure -j 1 -L stress
 	@echo "test-stress: the table is $(BUILD_DIR)/stress-report.md"
 
-# The engine thread and its snapshot handoff built with -fsanitize=thread (engine only).
+# Every thread RiserLab starts, built with -fsanitize=thread: the engine thread and its
+# snapshot handoff, the worker pool, the frame pipeline's writer (render tests, headless)
+# and the app's drawing thread (gui tests, under Xvfb). tests/tsan.supp names the libraries
+# that cannot be instrumented here (Mesa, Qt, VTK's TBB back end) and why.
 TSAN_DIR ?= $(BUILD_DIR)-tsan
 test-tsan: deps
 	@cmake -S . -B $(TSAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRISER_SANITIZE_THREAD=ON \
-	  -DRISER_BUILD_RENDER=OFF -DRISER_BUILD_GUI=OFF -DRISER_BUILD_BENCH=OFF > $(TSAN_DIR).configure.log 2>&1 \
+	  -DRISER_BUILD_BENCH=OFF > $(TSAN_DIR).configure.log 2>&1 \
 	  || (cat $(TSAN_DIR).configure.log; exit 1)
-	@cmake --build $(TSAN_DIR) -j $(JOBS) --target live_runner_tests
-	@cd $(TSAN_DIR) && ctest --output-on-failure -j $(JOBS) -L tsan
+	@cmake --build $(TSAN_DIR) -j $(JOBS) --target live_runner_tests render_tests gui_tests
+	@cd $(TSAN_DIR) && TSAN_OPTIONS="suppressions=$(CURDIR)/tests/tsan.supp" \
+	  ctest --output-on-failure -j 1 -L 'tsan|render|gui'
 
 # The long physics validations only.
 test-long: build

@@ -94,7 +94,13 @@ if(RISER_BUILD_GUI)
                                                RISERLAB_APP="$<TARGET_FILE:riserlab>")
   add_dependencies(gui_tests riserlab)
   vtk_module_autoinit(TARGETS gui_tests MODULES ${RISER_VTK_LIBRARIES})
-  add_test(NAME gui_tests COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:gui_tests>)
+  # Under ThreadSanitizer (make test-tsan) the app runs five to fifteen times slower: the
+  # refresh-gap test measures the sanitizer, not the app, and is left out there.
+  set(riser_gui_filter "")
+  if(RISER_SANITIZE_THREAD)
+    set(riser_gui_filter "--gtest_filter=-Gui.TheEventLoopKeepsUpWhileTheEngineRunsFlatOut")
+  endif()
+  add_test(NAME gui_tests COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:gui_tests> ${riser_gui_filter})
   # Two xvfb-run -a started at once can pick the same display and one fails to start.
   # Alone, too: Gui.TheEventLoopKeepsUpWhileTheEngineRunsFlatOut measures the window's
   # refresh gaps (6-17 ms beyond the period on this machine), and a second test process

@@ -164,13 +164,14 @@ TEST(Gui, RecordAMovieOfTheRunningView) {
   fs::remove(movie);
   w.start_recording(QString::fromStdString(movie.string()));
   w.play();
-  process_until([] { return false; }, 1500ms);
+  // Twenty frames, however long the software renderer takes for them (a second when the
+  // machine is free, several under ThreadSanitizer).
+  EXPECT_TRUE(process_until([&] { return w.recorded_frames() >= 20; }, 120s)) << w.recorded_frames() << " frames";
   w.pause();
   EXPECT_TRUE(w.stop_recording()) << w.last_error().toStdString();
   ASSERT_TRUE(fs::exists(movie));
-  // Every frame drawn while recording is in the movie: 1.5 s of a 30 ms refresh is about
-  // 50; the software renderer under load draws fewer, never none.
-  EXPECT_GT(w.last_movie_frames(), 5);
+  // Every frame drawn while recording is in the movie.
+  EXPECT_GE(w.last_movie_frames(), 20);
   EXPECT_EQ(ffprobe_frame_count(movie), w.last_movie_frames());
   EXPECT_FALSE(fs::exists(movie.string() + ".frames"));
 }
@@ -249,8 +250,7 @@ TEST(Gui, DragAndWheelMoveAndZoomTheMagnifiedWindow) {
   QWheelEvent wheel(QPointF(200, 200), view->mapToGlobal(QPointF(200, 200)), QPoint(), QPoint(0, 360), Qt::NoButton,
                     Qt::NoModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(view, &wheel);
-  process_until([] { return false; }, 500ms);
-  EXPECT_NE(a, w.view_image());
+  EXPECT_TRUE(process_until([&] { return w.view_image() != a; }, 30s)) << "the zoomed picture was never drawn";
 }
 
 TEST(Gui, ARiserPlotsTheHoldUpAndPressureDropOfItsTimeseries) {

@@ -59,6 +59,8 @@ class MainWindow : public QMainWindow {
   void start_recording(const QString& file);
   bool stop_recording();
   bool recording() const { return recording_dir_.has_value(); }
+  // Frames drawn into the recording so far.
+  int recorded_frames() const { return recorded_frames_; }
   // The longest time the GUI's event loop went without running, over the last second (ms).
   double worst_stall_ms() const { return worst_stall_ms_; }
   // Called when the run reaches its stop time (automation).
