@@ -51,6 +51,15 @@ if have non-ideal-g100 ideal-g100; then
     $riser plot snapshot "$runs/$r" --index 40 --size 1280x720 --zoom-at 1.0 -o "$fig/fig1-snapshot-$r.png"
   done
 fi
+if have non-ideal-8x200 non-ideal-s1 non-ideal-s2 non-ideal-32x800 ideal-s1 ideal-s2 ideal-32x800; then
+  # The profile from the particle centres, which no gas grid smooths: how the walls' deficit
+  # at 0.2 m shrinks as the cells get finer, alike for both collision settings.
+  $riser plot profile $(at non-ideal-8x200 non-ideal-s1 non-ideal-s2 non-ideal-32x800 ideal-s1 ideal-s2 ideal-32x800) \
+    --label "non-ideal, 8 x 200 cells" "non-ideal, 16 x 400" "non-ideal, 16 x 400" "non-ideal, 32 x 800" \
+      "ideal, 16 x 400" "ideal, 16 x 400" "ideal, 32 x 800" \
+    --quantity solids_fraction --title "Solids fraction at 0.2 m on three gas grids, 10-20 s" \
+    -o "$fig/grid-profiles-0.2.png"
+fi
 for r in non-ideal-s1 ideal-s1; do
   [ -f "$runs/$r/particles_00040.csv" ] || continue
   $riser plot snapshot "$runs/$r" --index 40 --size 1280x720 --zoom-at 1.8 -o "$fig/fig1-snapshot-$r.png"
