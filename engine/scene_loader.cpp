@@ -435,7 +435,6 @@ void read_particle_csv(TableReader& r, const std::filesystem::path& base_dir, Pa
         return std::nullopt;
       }
     };
-    InitialParticle q;
     const auto x = value(cx, 0), y = value(cy, 0), vx = value(cvx, 0), vy = value(cvy, 0),
                w = value(cw, 0);
     if (!x || !y || !vx || !vy || !w) {
