@@ -16,8 +16,9 @@ namespace riser::test {
 
 // The same scene drawn by the same software rasteriser differs at most on anti-aliased
 // edges: a few pixels, by a few levels. A colour map shifted by more than 16 levels, or a
-// layer of particles gone, changes thousands of pixels (the tests below break each on
-// purpose and see this check fail).
+// layer of particles gone, changes thousands of pixels
+// (Render.TheBaselineCheckCatchesAMissingLayerAndAShiftedColourMap breaks each on purpose
+// and sees this check fail).
 inline constexpr int kBaselineToleranceLevels = 16;
 inline constexpr double kBaselineDifferingFraction = 0.002;
 inline constexpr double kBaselineMeanLevels = 0.5;
