@@ -12,10 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/event_driver.hpp"
-#include "engine/placement.hpp"
 #include "engine/scene_loader.hpp"
-#include "engine/simulation.hpp"
 #include "small_scene.hpp"
 
 namespace {
@@ -57,18 +54,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const std::string saved = riser::scene_text_with_overrides(base_text(), kBase.string(), kBase.parent_path(), overrides);
     riser::parse_scene(saved, "saved.toml", kBase.parent_path());
-  } catch (const riser::SceneError& e) {
+  } catch (const riser::SceneError&) {
     // Overrides the loader accepted must make a preset the loader accepts.
     __builtin_trap();
   }
-  try {
-    if (!riser::fuzz::small_enough(s)) return 0;
-    s.engine.threads = 1;
-    s.engine.max_events_per_step = 100000;
-    riser::Simulation sim(s);
-    for (int k = 0; k < 3; ++k) sim.step();
-  } catch (const riser::PlacementError&) {
-  } catch (const riser::StepFailure&) {
-  }
+  riser::fuzz::run_a_few_steps(s);
   return 0;
 }

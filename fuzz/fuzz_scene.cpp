@@ -5,24 +5,14 @@
 #include <cstdint>
 #include <string_view>
 
-#include "engine/event_driver.hpp"
-#include "engine/placement.hpp"
 #include "engine/scene_loader.hpp"
-#include "engine/simulation.hpp"
 #include "small_scene.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    riser::Scene s = riser::parse_scene(text, "fuzz.toml", "/nonexistent");
-    if (!riser::fuzz::small_enough(s)) return 0;
-    s.engine.threads = 1;
-    s.engine.max_events_per_step = 100000;
-    riser::Simulation sim(s);
-    for (int k = 0; k < 3; ++k) sim.step();
+    riser::fuzz::run_a_few_steps(riser::parse_scene(text, "fuzz.toml", "/nonexistent"));
   } catch (const riser::SceneError&) {
-  } catch (const riser::PlacementError&) {
-  } catch (const riser::StepFailure&) {
   }
   return 0;
 }

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/event_driver.hpp"
+#include "engine/placement.hpp"
 #include "engine/scene.hpp"
+#include "engine/simulation.hpp"
 
 namespace riser::fuzz {
 
@@ -21,6 +24,20 @@ inline bool small_enough(const Scene& s) {
                                (std::numbers::pi / 6.0 * std::pow(s.particles.diameter_m, 2) * s.particles.density_kg_m3);
   const double neighbour_cells = s.domain.area() / std::pow(s.particles.diameter_m, 2);
   return particles <= 300 && cells <= 4096 && feed_per_step <= 50 && neighbour_cells <= 1e6;
+}
+
+// A scene small enough runs three steps on one thread, with a step capped at 10^5 events;
+// a placement that finds no room or a step that stops with its diagnostic is a fine end.
+inline void run_a_few_steps(Scene s) {
+  if (!small_enough(s)) return;
+  s.engine.threads = 1;
+  s.engine.max_events_per_step = 100000;
+  try {
+    Simulation sim(s);
+    for (int k = 0; k < 3; ++k) sim.step();
+  } catch (const PlacementError&) {
+  } catch (const StepFailure&) {
+  }
 }
 
 }  // namespace riser::fuzz

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/run_recorder.hpp"
+#include "ffprobe_frames.hpp"
 #include "engine/scene_loader.hpp"
 
 namespace {
@@ -449,15 +450,7 @@ TEST(Cli, EveryPresetRunsItsFirstStepsAndWritesItsOutputs) {
 }
 
 #ifdef RISER_WITH_RENDER
-int ffprobe_frame_count(const fs::path& movie) {
-  const std::string cmd = "ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames "
-                          "-of default=nokey=1:noprint_wrappers=1 " + movie.string();
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  int frames = -1;
-  if (pipe && std::fscanf(pipe, "%d", &frames) != 1) frames = -1;
-  if (pipe) ::pclose(pipe);
-  return frames;
-}
+using riser::test::ffprobe_frame_count;
 
 TEST(CliRender, FramesAndAMovieWithoutADisplay) {
   const auto dir = temp_dir("render");

@@ -23,6 +23,7 @@
 #include "app/gui/live_plots.hpp"
 #include "app/gui/main_window.hpp"
 #include "engine/scene_loader.hpp"
+#include "ffprobe_frames.hpp"
 #include "image_baseline.hpp"
 #include "render/image_io.hpp"
 
@@ -32,16 +33,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-// The frames ffprobe counts in a movie (-1 if it cannot read it).
-int ffprobe_frame_count(const fs::path& movie) {
-  const std::string cmd = "ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames "
-                          "-of default=nokey=1:noprint_wrappers=1 " + movie.string();
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  int frames = -1;
-  if (pipe && std::fscanf(pipe, "%d", &frames) != 1) frames = -1;
-  if (pipe) ::pclose(pipe);
-  return frames;
-}
+using riser::test::ffprobe_frame_count;
 
 // Lets the event loop run until `done` or the timeout.
 template <class F>
